@@ -1,0 +1,21 @@
+# OpenImageIO 2.4 from Debian 12 exports /usr/include/opencv4 as an include
+# directory of OpenImageIO::OpenImageIO, which does not exist without OpenCV's
+# development files, and CMake refuses to configure. Drop that entry.
+find_package(OpenImageIO CONFIG REQUIRED)
+foreach(_li_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${_li_target})
+    foreach(_li_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+      get_target_property(_li_dirs ${_li_target} ${_li_property})
+      if(_li_dirs)
+        set(_li_kept "")
+        foreach(_li_dir IN LISTS _li_dirs)
+          if(EXISTS "${_li_dir}")
+            list(APPEND _li_kept "${_li_dir}")
+          endif()
+        endforeach()
+        set_target_properties(${_li_target} PROPERTIES ${_li_property} "${_li_kept}")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+set(LocalIlluminationOpenImageIO_FOUND TRUE)

@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.16)
+project(LocalIllumination VERSION 0.1 LANGUAGES C CXX)
+
+# The local illumination model as a VTK module set and a ParaView 5.11 plugin:
+#   Filters/Core       LocalIllumination::Core     the math, VTK-free (C++17 + GLM)
+#   Filters/VTK        LocalIllumination::Filters  VTK filters, thin adapters over the core
+#   Plugin/            LocalIllumination::Rendering and the ParaView plugin
+#   Testing/           unit, render, ParaView and benchmark suites
+#   Data/              meshes and baseline images
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LOCALILLUMINATION_BUILD_PLUGIN "Build the ParaView plugin (finds ParaView 5.11 and its VTK)" ON)
+option(LOCALILLUMINATION_BUILD_TESTING "Build the unit, render and ParaView tests" ON)
+option(LOCALILLUMINATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
+include(LocalIlluminationWarnings)
+include(GNUInstallDirs)
+
+find_package(glm REQUIRED)
+
+set(_li_vtk_components CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
+  RenderingCore RenderingOpenGL2 IOImage InteractionStyle)
+if(LOCALILLUMINATION_BUILD_PLUGIN)
+  # ParaView's config needs Python found first (VTK::Python), and a component
+  # list: a bare find_package(ParaView) asks for Qt5 development files.
+  find_package(Python3 COMPONENTS Interpreter Development)
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
+  find_package(VTK REQUIRED COMPONENTS ${_li_vtk_components})
+else()
+  find_package(VTK REQUIRED COMPONENTS ${_li_vtk_components})
+endif()
+message(STATUS "LocalIllumination: VTK ${VTK_VERSION}")
+
+# The VTK-free core.
+add_subdirectory(Filters/Core)
+
+# The VTK modules.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/VTK/vtk.module"
+  REQUEST_MODULES LocalIllumination::Filters
+  PROVIDES_MODULES _li_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${_li_modules}
+  INSTALL_EXPORT LocalIlluminationTargets
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LocalIllumination"
+  VERSION "${PROJECT_VERSION}")
+
+if(LOCALILLUMINATION_BUILD_TESTING OR LOCALILLUMINATION_BUILD_BENCHMARKS)
+  enable_testing()
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,10 @@
+# LocalIllumination::Filters: VTK adapters over LocalIllumination::Core.
+# Each filter validates its input, fetches arrays, calls the core and wraps
+# the result; the math lives in Filters/Core.
+set(classes
+  vtkImplicitNormals)
+
+vtk_module_add_module(LocalIllumination::Filters
+  CLASSES ${classes})
+vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
+vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})

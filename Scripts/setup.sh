@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Scripts/setup.sh [BUILD_DIR]: everything a fresh Debian 12 machine needs,
+# then configure and build. Safe to run again: installs only what is missing
+# and rebuilds incrementally. BUILD_DIR defaults to ./build.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-"$here/build"}
+
+packages=(
+  build-essential cmake clang-format
+  paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
+  libglm-dev libopenimageio-dev openimageio-tools
+  googletest libgtest-dev libbenchmark-dev
+  xvfb xauth
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build.configure.log" 2>&1 ||
+  { cat "$build.configure.log"; exit 1; }
+cmake --build "$build" -j"$(nproc)"

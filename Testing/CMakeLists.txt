@@ -1,0 +1,30 @@
+# Test suites. Everything runs under CTest; render tests share one Xvfb that a
+# CTest fixture starts and stops, so `ctest` works from a shell with no display.
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+add_subdirectory(Support)
+
+if(LOCALILLUMINATION_BUILD_TESTING)
+  add_subdirectory(Core)
+  add_subdirectory(Filters)
+  add_subdirectory(Rendering)
+  add_subdirectory(Demo)
+endif()
+if(LOCALILLUMINATION_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()
+
+# Formatting is part of the contract: clang-format with the repository's
+# .clang-format must leave every source unchanged.
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)
+if(LOCALILLUMINATION_BUILD_TESTING AND CLANG_FORMAT_EXECUTABLE)
+  file(GLOB_RECURSE _li_sources CONFIGURE_DEPENDS
+    "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Plugin/*.h" "${PROJECT_SOURCE_DIR}/Plugin/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx")
+  add_test(NAME Format.ClangFormat
+    COMMAND ${CLANG_FORMAT_EXECUTABLE} --dry-run --Werror ${_li_sources}
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(Format.ClangFormat PROPERTIES LABELS format)
+endif()

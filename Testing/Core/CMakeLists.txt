@@ -1,0 +1,19 @@
+# Unit tests of LocalIllumination::Core: analytic answers, no VTK.
+li_add_gtest(TestCore
+  SOURCES
+    TestPlaneNormal.cxx
+    TestImplicitNormal.cxx
+    TestReflect.cxx
+    TestPhongTerms.cxx
+    TestPhongShading.cxx
+  LIBRARIES LocalIllumination::Core
+  LABELS core)
+
+# The core must not include a VTK header. The second test feeds the check a
+# file that does, and must see it fail.
+add_test(NAME Core.IsVtkFree
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/Filters/Core -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckVtkFree.cmake)
+add_test(NAME Core.IsVtkFree.DetectsVtkInclude
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/VtkIncludeSample -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckVtkFree.cmake)
+set_tests_properties(Core.IsVtkFree.DetectsVtkInclude PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(Core.IsVtkFree Core.IsVtkFree.DetectsVtkInclude PROPERTIES LABELS core)

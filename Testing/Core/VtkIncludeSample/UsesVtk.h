@@ -1,0 +1,2 @@
+// A deliberately wrong core header: CheckVtkFree.cmake must reject it.
+#include "vtkObject.h"

@@ -1,0 +1,5 @@
+# Tests of the VTK filters in LocalIllumination::Filters.
+li_add_gtest(TestImplicitNormals
+  SOURCES TestImplicitNormals.cxx
+  LIBRARIES LocalIllumination::Filters VTK::FiltersSources VTK::CommonDataModel
+  LABELS filters)
