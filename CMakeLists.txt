@@ -17,6 +17,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_SHARED_LIBS "Build shared libraries (as VTK and ParaView plugins expect)" ON)
 option(LOCALILLUMINATION_BUILD_PLUGIN "Build the ParaView plugin (finds ParaView 5.11 and its VTK)" ON)
 option(LOCALILLUMINATION_BUILD_TESTING "Build the unit, render and ParaView tests" ON)
 option(LOCALILLUMINATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
@@ -46,7 +47,9 @@ add_subdirectory(Filters/Core)
 # The VTK modules.
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/VTK/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module"
   REQUEST_MODULES LocalIllumination::Filters
+    LocalIllumination::Rendering
   PROVIDES_MODULES _li_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

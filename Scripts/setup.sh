@@ -10,7 +10,7 @@ packages=(
   build-essential cmake clang-format
   paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
   libglm-dev libopenimageio-dev openimageio-tools
-  googletest libgtest-dev libbenchmark-dev
+  googletest libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth
 )
 missing=()

@@ -2,9 +2,19 @@
 # Each filter validates its input, fetches arrays, calls the core and wraps
 # the result; the math lives in Filters/Core.
 set(classes
-  vtkImplicitNormals)
+  vtkImplicitNormals
+  vtkPhongShading
+  vtkReflectionVectors
+  vtkSurfaceNormals)
 
 vtk_module_add_module(LocalIllumination::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  HEADERS PhongMapping.h
+  SOURCES PhongMapping.cxx LightingInputs.cxx
+  PRIVATE_HEADERS LightingInputs.h)
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})
+# vtkReflectionVectors' normalization loop vectorizes only when sqrt need not set errno.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vtkReflectionVectors.cxx PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()

@@ -6,6 +6,8 @@ li_add_gtest(TestCore
     TestReflect.cxx
     TestPhongTerms.cxx
     TestPhongShading.cxx
+    TestSurfaceNormals.cxx
+    TestMeshTopology.cxx
   LIBRARIES LocalIllumination::Core
   LABELS core)
 

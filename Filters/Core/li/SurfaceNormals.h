@@ -13,6 +13,7 @@
 #include "li/Types.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace li
 {
@@ -46,6 +47,23 @@ struct NormalsStatistics
   std::size_t pointsWithoutNormal = 0;
 };
 
+/**
+ * Scratch memory of PointNormals, kept between calls (optional). Without one,
+ * each call allocates its scratch (the double sums when doubleAccumulation is
+ * on and the output is float, 24 bytes per point; with more than one thread
+ * one byte per point plus one bit per point and thread) and frees it; on this
+ * project's VMs the page faults of fresh memory cost more than the sums.
+ * Give the same workspace to repeated calls to reuse it. One workspace per
+ * concurrent call; its content between calls is meaningless.
+ */
+struct NormalsWorkspace
+{
+  std::vector<Vec3<double>> doubleSums;
+  std::vector<Vec3<float>> floatSums;
+  std::vector<std::uint64_t> usedBits;
+  std::vector<std::uint8_t> owners;
+};
+
 struct NormalsOptions
 {
   NormalWeighting weighting = NormalWeighting::Max;
@@ -54,6 +72,8 @@ struct NormalsOptions
   /// Worker threads (std::thread); 0 means std::thread::hardware_concurrency().
   /// The result is bit-identical for every value.
   unsigned threads = 1;
+  /// Optional scratch memory reused across calls (nullptr: allocate per call).
+  NormalsWorkspace* workspace = nullptr;
 };
 
 /**
@@ -63,9 +83,12 @@ struct NormalsOptions
  * cells.Size(). Optional: faceValid (size cells.Size()) receives 1 for a valid
  * face, 0 for a degenerate one.
  */
-template <typename P, typename N>
-NormalsStatistics FaceNormals(Span<const Vec3<P>> points, const PolygonCells& cells,
-  Span<Vec3<N>> faceNormals, unsigned threads = 1, Span<std::uint8_t> faceValid = {});
+template<typename P, typename N>
+NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
+  const PolygonCells& cells,
+  Span<Vec3<N>> faceNormals,
+  unsigned threads = 1,
+  Span<std::uint8_t> faceValid = {});
 
 /**
  * Unit normal of each point: the weighted sum of the normals of the valid
@@ -73,10 +96,69 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points, const PolygonCells& ce
  * counted; NaN/Inf coordinates never reach a neighbour's normal (the faces
  * they touch are degenerate). pointNormals.size() must be points.size().
  * Optional: pointValid (size points.size()) receives 1 where a normal exists.
+ *
+ * Weights of a corner with unit face normal n, interior angle alpha and
+ * incident edges a, b (from the corner to its two neighbours in the cell):
+ * - Uniform: n.
+ * - Area: (face area) n; for a polygon the whole polygon's area at each corner.
+ * - Angle: alpha n, alpha = atan2(|a x b|, a.b); at a reflex corner of a
+ *   polygon (a x b against n), 2 pi - alpha.
+ * - Max: sin(alpha) / (|a| |b|) n = (a x b) / (|a|^2 |b|^2) for a triangle;
+ *   for a polygon |a x b| / (|a|^2 |b|^2) on the polygon's n. A polygon corner
+ *   with a zero-length edge (repeated consecutive point) has no angle: Angle
+ *   and Max give it nothing (nor Max a straight 180 degree corner).
+ * Polygons (more than 3 points): n is the area vector (sum of the cross
+ * products of the fan from the first point, in double), so non-planar cells
+ * get their mean plane's normal.
+ *
+ * Degenerate faces (counted in degenerateFaces, contributing nothing): fewer
+ * than 3 points, unusable offsets, an id outside [0, points.size()), a
+ * non-finite coordinate, or a sine of the sharpest angle below 1e-12 (zero
+ * area, repeated or collinear points; as li::PlaneNormal). Each face counts
+ * once. Triangles use the best-conditioned edge pair (the two shortest edges)
+ * when the corner-0 pair is ill-conditioned.
+ *
+ * Range: edges are formed in double; the weights are rescaled by one exact
+ * power of two (a characteristic edge length taken from the finite points'
+ * bounding box and count), so meshes of any unit (1e-30 to 1e30, double
+ * points 1e-200 to 1e200) work with float accumulation. Within one mesh,
+ * faces whose sizes differ by more than ~1e9 (Max, float accumulation) or
+ * ~1e19 (Area, float accumulation) can leave the float range; such a point's
+ * sum is rejected by li::SafeNormalize and the point reported, never NaN.
+ *
+ * Threads: faces are cut into contiguous ranges, one per thread; a point is
+ * owned by the thread whose range holds its first face, and only its owner
+ * adds to its sum, in increasing face order. Every point's sum is therefore
+ * the same sequence of floating-point additions for any thread count, and the
+ * result is bit-identical for every options.threads (up to 254 are used).
+ * Faces with corners of several owners are evaluated by each owner: a thin
+ * seam on meshes with a spatially coherent face order; it costs speed-up,
+ * never correctness. Extra memory with more than one thread: one bit per
+ * point and thread plus one byte per point. Double accumulation into float
+ * output allocates 24 bytes per point of scratch; float accumulation into
+ * float output (or double into double) accumulates in pointNormals itself.
  */
-template <typename P, typename N>
-NormalsStatistics PointNormals(Span<const Vec3<P>> points, const PolygonCells& cells,
-  const NormalsOptions& options, Span<Vec3<N>> pointNormals, Span<std::uint8_t> pointValid = {});
+template<typename P, typename N>
+NormalsStatistics PointNormals(Span<const Vec3<P>> points,
+  const PolygonCells& cells,
+  const NormalsOptions& options,
+  Span<Vec3<N>> pointNormals,
+  Span<std::uint8_t> pointValid = {});
+
+/**
+ * Appends the triangles of triangle strips (vtkCellArray layout) to a polygon
+ * cell list, as vtkTriangleStrip decomposes them: triangle j of a strip is
+ * (s_j, s_j+1, s_j+2) for even j and (s_j+1, s_j, s_j+2) for odd j, so all keep
+ * the strip's orientation. A strip of n >= 3 points gives n - 2 triangles, in
+ * order. If offsets is empty, the leading 0 is added first. Returns the number
+ * of strips with fewer than 3 points (they give no triangle). To get normals of
+ * a mesh with polygons and strips, append the strips to a copy of the polygon
+ * arrays and call PointNormals once (face i of the result is polygon i for
+ * i < number of polygons, then the strip triangles).
+ */
+std::size_t AppendStripTriangles(const PolygonCells& strips,
+  std::vector<std::int64_t>& offsets,
+  std::vector<std::int64_t>& connectivity);
 
 } // namespace li
 

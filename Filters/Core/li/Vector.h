@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace li
 {
@@ -60,6 +61,16 @@ inline NormalResult<T> SafeNormalize(const Vec3<T>& v) noexcept
   if (m == T(0))
   {
     result.status = Status::ZeroVector;
+    return result;
+  }
+  // Where the squares can neither overflow nor leave the normal range, the
+  // power-of-two rescaling changes no bit of the result (it commutes with
+  // every rounding below), so skip its frexp/ldexp calls.
+  constexpr T lo = std::is_same<T, float>::value ? T(0x1p-60) : T(0x1p-500);
+  constexpr T hi = std::is_same<T, float>::value ? T(0x1p60) : T(0x1p500);
+  if (m > lo && m < hi)
+  {
+    result.normal = v / std::sqrt(glm::dot(v, v));
     return result;
   }
   const Vec3<T> s = ScaleToUnitRange(v, m);

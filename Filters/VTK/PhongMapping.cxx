@@ -1,0 +1,435 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhongMapping.h"
+
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMatrix4x4.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace li
+{
+namespace vtk
+{
+namespace
+{
+glm::dvec3 ToVec(const double v[3])
+{
+  return glm::dvec3(v[0], v[1], v[2]);
+}
+
+std::string Format(const glm::dvec3& v)
+{
+  std::ostringstream os;
+  os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return os.str();
+}
+
+std::string Format(double v)
+{
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+bool IsBlack(const glm::dvec3& c)
+{
+  return c.x == 0.0 && c.y == 0.0 && c.z == 0.0;
+}
+
+/// p' = M p for a point (w = 1), with the homogeneous divide.
+glm::dvec3 TransformPoint(vtkMatrix4x4* m, const glm::dvec3& p)
+{
+  const double in[4] = { p.x, p.y, p.z, 1.0 };
+  double out[4];
+  m->MultiplyPoint(in, out);
+  const double w = out[3] != 0.0 ? out[3] : 1.0;
+  return glm::dvec3(out[0] / w, out[1] / w, out[2] / w);
+}
+
+/// Checks the VTK fields themselves, before mapping.
+bool CheckVtkFields(vtkLight* light, std::string& error)
+{
+  const struct
+  {
+    const char* name;
+    glm::dvec3 value;
+    bool nonNegative;
+  } vectors[] = {
+    { "AmbientColor", ToVec(light->GetAmbientColor()), true },
+    { "DiffuseColor", ToVec(light->GetDiffuseColor()), true },
+    { "SpecularColor", ToVec(light->GetSpecularColor()), true },
+    { "Position", ToVec(light->GetPosition()), false },
+    { "FocalPoint", ToVec(light->GetFocalPoint()), false },
+    { "AttenuationValues", ToVec(light->GetAttenuationValues()), false },
+  };
+  for (const auto& v : vectors)
+  {
+    if (!li::IsFinite(v.value))
+    {
+      error = std::string(v.name) + " must be finite, got " + Format(v.value);
+      return false;
+    }
+    if (v.nonNegative && (v.value.x < 0 || v.value.y < 0 || v.value.z < 0))
+    {
+      error = std::string(v.name) + " must be non-negative, got " + Format(v.value);
+      return false;
+    }
+  }
+  const double intensity = light->GetIntensity();
+  if (!std::isfinite(intensity) || intensity < 0)
+  {
+    error = "Intensity must be finite and >= 0, got " + Format(intensity);
+    return false;
+  }
+  if (!std::isfinite(light->GetConeAngle()))
+  {
+    error = "ConeAngle must be finite, got " + Format(light->GetConeAngle());
+    return false;
+  }
+  if (!std::isfinite(light->GetExponent()))
+  {
+    error = "Exponent must be finite, got " + Format(light->GetExponent());
+    return false;
+  }
+  return true;
+}
+
+/// The VTK field behind a field of li::Light, for error messages.
+const char* VtkFieldOf(const char* coreField, li::LightType type)
+{
+  const std::string f = coreField;
+  if (f == "ambient")
+  {
+    return "AmbientColor";
+  }
+  if (f == "diffuse")
+  {
+    return "DiffuseColor";
+  }
+  if (f == "specular")
+  {
+    return "SpecularColor";
+  }
+  if (f == "position")
+  {
+    return "Position";
+  }
+  if (f == "direction")
+  {
+    return type == li::LightType::Spot ? "FocalPoint - Position (spot axis)"
+                                       : "Position - FocalPoint (light direction)";
+  }
+  if (f == "attenuation")
+  {
+    return "AttenuationValues";
+  }
+  if (f == "cosCutoff")
+  {
+    return "ConeAngle";
+  }
+  if (f == "spotExponent")
+  {
+    return "Exponent";
+  }
+  return coreField;
+}
+} // namespace
+
+li::LightType MappedLightType(vtkLight* light)
+{
+  const double intensity = light->GetIntensity();
+  const glm::dvec3 diffuse = ToVec(light->GetDiffuseColor()) * intensity;
+  const glm::dvec3 specular = ToVec(light->GetSpecularColor()) * intensity;
+  if (IsBlack(diffuse) && IsBlack(specular))
+  {
+    return li::LightType::Ambient;
+  }
+  if (light->GetPositional())
+  {
+    return light->GetConeAngle() >= 90.0 ? li::LightType::Point : li::LightType::Spot;
+  }
+  return li::LightType::Distant;
+}
+
+std::string DescribeLight(vtkLight* light)
+{
+  if (!light)
+  {
+    return "null";
+  }
+  std::string text = li::ToString(MappedLightType(light));
+  if (light->LightTypeIsHeadlight())
+  {
+    text += ", headlight";
+  }
+  else if (light->LightTypeIsCameraLight())
+  {
+    text += ", camera light";
+  }
+  return text;
+}
+
+bool ConvertLight(vtkLight* light,
+  vtkCamera* camera,
+  li::Light<double>& out,
+  bool& present,
+  std::string& error)
+{
+  present = false;
+  out = li::Light<double>{};
+  if (!light)
+  {
+    error = "the light is null";
+    return false;
+  }
+  if (!light->GetSwitch())
+  {
+    return true; // absent, whatever its other fields hold
+  }
+  if (!CheckVtkFields(light, error))
+  {
+    return false;
+  }
+
+  // World-space position and focal point.
+  glm::dvec3 position;
+  glm::dvec3 focalPoint;
+  if (light->LightTypeIsHeadlight())
+  {
+    if (!camera && MappedLightType(light) != li::LightType::Ambient)
+    {
+      error = "a headlight needs a camera (none given)";
+      return false;
+    }
+    // As vtkRenderer::UpdateLightsGeometryToFollowCamera: the headlight sits
+    // at the camera and points at its focal point.
+    position = camera ? ToVec(camera->GetPosition()) : ToVec(light->GetPosition());
+    focalPoint = camera ? ToVec(camera->GetFocalPoint()) : ToVec(light->GetFocalPoint());
+  }
+  else if (light->LightTypeIsCameraLight())
+  {
+    if (!camera && MappedLightType(light) != li::LightType::Ambient)
+    {
+      error = "a camera light needs a camera (none given)";
+      return false;
+    }
+    // Camera coordinates: the camera at (0, 0, 1) looking at the origin, in
+    // units of the camera distance (vtkCamera::ComputeCameraLightTransform).
+    position = ToVec(light->GetPosition());
+    focalPoint = ToVec(light->GetFocalPoint());
+    if (camera)
+    {
+      vtkMatrix4x4* m = camera->GetCameraLightTransformMatrix();
+      position = TransformPoint(m, position);
+      focalPoint = TransformPoint(m, focalPoint);
+    }
+  }
+  else
+  {
+    double p[3];
+    double f[3];
+    light->GetTransformedPosition(p);
+    light->GetTransformedFocalPoint(f);
+    position = ToVec(p);
+    focalPoint = ToVec(f);
+  }
+  if (!li::IsFinite(position) || !li::IsFinite(focalPoint))
+  {
+    error = "Position/FocalPoint are not finite in world space (camera or TransformMatrix): " +
+      Format(position) + ", " + Format(focalPoint);
+    return false;
+  }
+
+  const double intensity = light->GetIntensity();
+  out.type = MappedLightType(light);
+  out.ambient = ToVec(light->GetAmbientColor()) * intensity;
+  out.diffuse = ToVec(light->GetDiffuseColor()) * intensity;
+  out.specular = ToVec(light->GetSpecularColor()) * intensity;
+  out.position = position;
+  out.attenuation = ToVec(light->GetAttenuationValues());
+  out.spotExponent = light->GetExponent();
+  out.cosCutoff = 0.0;
+  switch (out.type)
+  {
+    case li::LightType::Ambient:
+      out.direction = glm::dvec3(0, 0, 1);
+      break;
+    case li::LightType::Distant:
+      out.direction = position - focalPoint;
+      break;
+    case li::LightType::Point:
+      out.direction = focalPoint - position;
+      break;
+    case li::LightType::Spot:
+    {
+      const double cone = light->GetConeAngle();
+      if (!(cone > 0.0 && cone < 90.0))
+      {
+        error = "ConeAngle must be in (0, 90) degrees, got " + Format(cone);
+        return false;
+      }
+      if (!(light->GetExponent() >= 0.0))
+      {
+        error = "Exponent must be >= 0, got " + Format(light->GetExponent());
+        return false;
+      }
+      out.direction = focalPoint - position;
+      out.cosCutoff = std::cos(cone * M_PI / 180.0);
+      break;
+    }
+  }
+  if (out.type == li::LightType::Point)
+  {
+    // Not used by a point light; keep the core's check of it out of the way
+    // when Position == FocalPoint.
+    out.direction = glm::dvec3(0, 0, 1);
+  }
+
+  const li::ParameterCheck check = li::ValidateLight(out);
+  if (!check.Ok())
+  {
+    const std::string field = VtkFieldOf(check.field, out.type);
+    std::string detail;
+    if (std::string(check.field) == "attenuation")
+    {
+      detail = " must be finite, non-negative and not all zero, got " + Format(out.attenuation);
+    }
+    else if (std::string(check.field) == "direction")
+    {
+      detail = " must be non-zero: Position " + Format(position) + " and FocalPoint " +
+        Format(focalPoint) + " coincide";
+    }
+    else
+    {
+      detail = std::string(": ") + li::ToString(check.status);
+    }
+    error = field + detail;
+    return false;
+  }
+  present = true;
+  return true;
+}
+
+bool ConvertLights(vtkLightCollection* lights,
+  vtkCamera* camera,
+  std::vector<li::Light<double>>& out,
+  std::vector<int>& collectionIndex,
+  std::string& error)
+{
+  out.clear();
+  collectionIndex.clear();
+  if (!lights)
+  {
+    return true;
+  }
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  int index = 0;
+  for (vtkLight* light = lights->GetNextLight(it); light; light = lights->GetNextLight(it), ++index)
+  {
+    li::Light<double> converted;
+    bool present = false;
+    std::string why;
+    if (!ConvertLight(light, camera, converted, present, why))
+    {
+      error = "light " + std::to_string(index) + " (" + DescribeLight(light) + "): " + why;
+      out.clear();
+      collectionIndex.clear();
+      return false;
+    }
+    if (present)
+    {
+      out.push_back(converted);
+      collectionIndex.push_back(index);
+    }
+  }
+  return true;
+}
+
+bool ConvertLights(vtkLightCollection* lights,
+  vtkCamera* camera,
+  std::vector<li::Light<double>>& out,
+  std::string& error)
+{
+  std::vector<int> indices;
+  return ConvertLights(lights, camera, out, indices, error);
+}
+
+bool ConvertMaterial(vtkProperty* property,
+  double shininessOverride,
+  li::Material<double>& out,
+  std::string& error)
+{
+  out = li::Material<double>{};
+  if (!property)
+  {
+    error = "the property is null";
+    return false;
+  }
+  const struct
+  {
+    const char* scalarName;
+    double scalar;
+    const char* colorName;
+    glm::dvec3 color;
+    glm::dvec3* target;
+  } terms[] = {
+    { "Ambient",
+      property->GetAmbient(),
+      "AmbientColor",
+      ToVec(property->GetAmbientColor()),
+      &out.ka },
+    { "Diffuse",
+      property->GetDiffuse(),
+      "DiffuseColor",
+      ToVec(property->GetDiffuseColor()),
+      &out.kd },
+    { "Specular",
+      property->GetSpecular(),
+      "SpecularColor",
+      ToVec(property->GetSpecularColor()),
+      &out.ks },
+  };
+  for (const auto& t : terms)
+  {
+    if (!std::isfinite(t.scalar) || t.scalar < 0)
+    {
+      error = std::string(t.scalarName) + " must be finite and >= 0, got " + Format(t.scalar);
+      return false;
+    }
+    if (!li::IsFinite(t.color) || t.color.x < 0 || t.color.y < 0 || t.color.z < 0)
+    {
+      error = std::string(t.colorName) + " must be finite and non-negative, got " + Format(t.color);
+      return false;
+    }
+    *t.target = t.scalar * t.color;
+  }
+  if (std::isnan(shininessOverride) || shininessOverride == HUGE_VAL)
+  {
+    error = "the shininess override must be finite (negative = use SpecularPower), got " +
+      Format(shininessOverride);
+    return false;
+  }
+  out.shininess = shininessOverride >= 0 ? shininessOverride : property->GetSpecularPower();
+  const li::ParameterCheck check = li::ValidateMaterial(out);
+  if (!check.Ok())
+  {
+    error = std::string(shininessOverride >= 0 ? "shininess override" : "SpecularPower") +
+      " must be finite and >= 0, got " + Format(out.shininess);
+    return false;
+  }
+  return true;
+}
+
+glm::dvec3 GlobalAmbient(vtkRenderer* renderer)
+{
+  return renderer ? ToVec(renderer->GetAmbient()) : glm::dvec3(0.0);
+}
+
+} // namespace vtk
+} // namespace li

@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPhongShading.h"
+#include "vtkLight.h"
+
+#include "LightingInputs.h"
+#include "PhongMapping.h"
+
+#include "vtkCamera.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkLightCollection.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "li/PhongShading.h"
+
+#include <atomic>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPhongShading);
+vtkCxxSetObjectMacro(vtkPhongShading, Lights, vtkLightCollection);
+vtkCxxSetObjectMacro(vtkPhongShading, Renderer, vtkRenderer);
+vtkCxxSetObjectMacro(vtkPhongShading, Camera, vtkCamera);
+
+void vtkPhongShading::AddLight(vtkLight* light)
+{
+  if (!this->Lights)
+  {
+    vtkNew<vtkLightCollection> lights;
+    this->SetLights(lights);
+  }
+  this->Lights->AddItem(light);
+  this->Modified();
+}
+
+void vtkPhongShading::RemoveAllLights()
+{
+  if (!this->Lights)
+  {
+    vtkNew<vtkLightCollection> lights;
+    this->SetLights(lights);
+  }
+  this->Lights->RemoveAllItems();
+  this->Modified();
+}
+vtkCxxSetObjectMacro(vtkPhongShading, Property, vtkProperty);
+
+vtkPhongShading::vtkPhongShading()
+{
+  this->Property = vtkProperty::New();
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::NORMALS);
+}
+
+vtkPhongShading::~vtkPhongShading()
+{
+  this->SetLights(nullptr);
+  this->SetRenderer(nullptr);
+  this->SetCamera(nullptr);
+  this->SetProperty(nullptr);
+}
+
+vtkProperty* vtkPhongShading::EnsureProperty()
+{
+  if (!this->Property)
+  {
+    vtkNew<vtkProperty> property;
+    this->SetProperty(property);
+  }
+  return this->Property;
+}
+
+// Property's MTime is part of the filter's (GetMTime), so these need no Modified().
+void vtkPhongShading::SetAmbient(double ambient)
+{
+  this->EnsureProperty()->SetAmbient(ambient);
+}
+
+void vtkPhongShading::SetAmbientColor(double r, double g, double b)
+{
+  this->EnsureProperty()->SetAmbientColor(r, g, b);
+}
+
+void vtkPhongShading::SetDiffuse(double diffuse)
+{
+  this->EnsureProperty()->SetDiffuse(diffuse);
+}
+
+void vtkPhongShading::SetDiffuseColor(double r, double g, double b)
+{
+  this->EnsureProperty()->SetDiffuseColor(r, g, b);
+}
+
+void vtkPhongShading::SetSpecular(double specular)
+{
+  this->EnsureProperty()->SetSpecular(specular);
+}
+
+void vtkPhongShading::SetSpecularColor(double r, double g, double b)
+{
+  this->EnsureProperty()->SetSpecularColor(r, g, b);
+}
+
+void vtkPhongShading::SetSpecularPower(double power)
+{
+  this->EnsureProperty()->SetSpecularPower(power);
+}
+
+vtkMTimeType vtkPhongShading::GetMTime()
+{
+  vtkMTimeType t = std::max(this->Superclass::GetMTime(),
+    li::vtk::detail::LightingMTime(this->Lights, this->Renderer, this->Camera));
+  if (this->Property)
+  {
+    t = std::max(t, this->Property->GetMTime());
+  }
+  return t;
+}
+
+int vtkPhongShading::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+namespace
+{
+template<typename NormalT, typename PointT>
+vtkIdType ShadingKernel(vtkAlgorithm* self,
+  const NormalT* normals,
+  const PointT* points,
+  vtkIdType n,
+  const li::vtk::detail::Scene& scene,
+  const li::Material<double>& material,
+  const li::ShadingOptions<double>& options,
+  float* color,
+  unsigned char* rgb,
+  unsigned char* mask,
+  double progressBase,
+  double progressScale,
+  bool& aborted)
+{
+  std::atomic<vtkIdType> invalid{ 0 };
+  const li::Span<const li::Light<double>> lights(scene.lights.data(), scene.lights.size());
+  auto body = [&](vtkIdType begin, vtkIdType end)
+  {
+    vtkIdType localInvalid = 0;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      li::SurfacePoint<double> point;
+      point.position = glm::dvec3(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+      point.normal = glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+      point.toEye = scene.parallel ? scene.toEye : scene.eye - point.position;
+      const li::ShadeResult<double> result = li::PhongShading(point, material, lights, options);
+      const bool ok = result.status == li::Status::Ok;
+      localInvalid += ok ? 0 : 1;
+      for (int c = 0; c < 3; ++c)
+      {
+        color[3 * i + c] = static_cast<float>(result.color[c]);
+        if (rgb)
+        {
+          const double s = std::min(1.0, std::max(0.0, result.color[c]));
+          rgb[3 * i + c] = static_cast<unsigned char>(std::lround(255.0 * s));
+        }
+      }
+      if (mask)
+      {
+        mask[i] = ok ? 0 : 1;
+      }
+    }
+    invalid += localInvalid;
+  };
+  aborted = !li::vtk::detail::ForChunks(self, n, progressBase, progressScale, body);
+  return invalid.load();
+}
+} // namespace
+
+int vtkPhongShading::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  this->NumberOfInvalidPoints = 0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkDataSet or vtkCompositeDataSet.");
+    return 0;
+  }
+  li::vtk::detail::Scene scene;
+  std::string error;
+  if (!li::vtk::detail::ResolveScene(this->Lights,
+        this->Renderer,
+        this->Camera,
+        { this->EyePosition, this->EyeFocalPoint, this->EyeViewUp },
+        scene,
+        error))
+  {
+    output->ShallowCopy(input);
+    vtkErrorMacro("Invalid lighting parameters, no PhongColor computed: " << error);
+    return 0;
+  }
+  li::Material<double> material;
+  if (!li::vtk::ConvertMaterial(this->Property, this->ShininessOverride, material, error))
+  {
+    output->ShallowCopy(input);
+    vtkErrorMacro("Invalid material (Property), no PhongColor computed: " << error);
+    return 0;
+  }
+  li::ShadingOptions<double> options;
+  options.globalAmbient = this->Renderer
+    ? li::vtk::GlobalAmbient(this->Renderer)
+    : glm::dvec3(this->GlobalAmbient[0], this->GlobalAmbient[1], this->GlobalAmbient[2]);
+  if (!li::IsFinite(options.globalAmbient) || options.globalAmbient.x < 0 ||
+    options.globalAmbient.y < 0 || options.globalAmbient.z < 0)
+  {
+    output->ShallowCopy(input);
+    vtkErrorMacro(<< (this->Renderer ? "the Renderer's Ambient" : "GlobalAmbient")
+                  << " must be finite and non-negative, got (" << options.globalAmbient.x << ", "
+                  << options.globalAmbient.y << ", " << options.globalAmbient.z
+                  << "); no PhongColor computed.");
+    return 0;
+  }
+  options.specular =
+    this->SpecularModel == BLINN_PHONG ? li::SpecularModel::BlinnPhong : li::SpecularModel::Phong;
+  options.clamp = this->Clamp;
+  options.twoSided = this->TwoSided;
+
+  vtkIdType invalidTotal = 0;
+  bool aborted = false;
+  auto process = [&](vtkDataSet* in, vtkDataSet* out, double base, double scale) -> bool
+  {
+    const vtkIdType n = in->GetNumberOfPoints();
+    li::vtk::detail::PointInputs inputs;
+    std::string why;
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* normals = this->GetInputArrayToProcess(0, in, association);
+    if (!li::vtk::detail::FetchPointInputs(normals, association, in, inputs, why))
+    {
+      vtkErrorMacro("Cannot compute PhongColor: " << why);
+      return false;
+    }
+    vtkNew<vtkFloatArray> color;
+    color->SetName("PhongColor");
+    color->SetNumberOfComponents(3);
+    color->SetNumberOfTuples(n);
+    vtkSmartPointer<vtkUnsignedCharArray> rgb;
+    if (this->GenerateUnsignedCharColors)
+    {
+      rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      rgb->SetName("PhongColorRGB");
+      rgb->SetNumberOfComponents(3);
+      rgb->SetNumberOfTuples(n);
+    }
+    vtkSmartPointer<vtkUnsignedCharArray> mask;
+    if (this->ReportInvalid)
+    {
+      mask = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      mask->SetName("InvalidNormals");
+      mask->SetNumberOfTuples(n);
+    }
+    if (n > 0)
+    {
+      li::vtk::detail::WithTuples(inputs.normals,
+        [&](auto normals)
+        {
+          li::vtk::detail::WithTuples(inputs.points,
+            [&](auto points)
+            {
+              invalidTotal += ShadingKernel(this,
+                normals,
+                points,
+                n,
+                scene,
+                material,
+                options,
+                color->GetPointer(0),
+                rgb ? rgb->GetPointer(0) : nullptr,
+                mask ? mask->GetPointer(0) : nullptr,
+                base,
+                scale,
+                aborted);
+            });
+        });
+    }
+    if (aborted)
+    {
+      return false;
+    }
+    out->GetPointData()->AddArray(color);
+    if (rgb)
+    {
+      out->GetPointData()->SetScalars(rgb);
+    }
+    if (mask)
+    {
+      out->GetPointData()->AddArray(mask);
+    }
+    return true;
+  };
+  const bool ok = li::vtk::detail::ForEachDataSet(input, output, process);
+  this->NumberOfInvalidPoints = invalidTotal;
+  if (aborted)
+  {
+    return 1;
+  }
+  if (!ok)
+  {
+    return 0;
+  }
+  if (invalidTotal > 0)
+  {
+    vtkWarningMacro(<< invalidTotal
+                    << " points have a zero or non-finite normal, non-finite coordinates or lie at "
+                       "the eye; they were shaded black"
+                    << (this->ReportInvalid ? " and flagged in \"InvalidNormals\"." : "."));
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPhongShading::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Lights: " << this->Lights << "\n";
+  os << indent << "Renderer: " << this->Renderer << "\n";
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "Property: " << this->Property << "\n";
+  os << indent << "EyePosition: (" << this->EyePosition[0] << ", " << this->EyePosition[1] << ", "
+     << this->EyePosition[2] << ")\n";
+  os << indent << "EyeFocalPoint: (" << this->EyeFocalPoint[0] << ", " << this->EyeFocalPoint[1]
+     << ", " << this->EyeFocalPoint[2] << ")\n";
+  os << indent << "EyeViewUp: (" << this->EyeViewUp[0] << ", " << this->EyeViewUp[1] << ", "
+     << this->EyeViewUp[2] << ")\n";
+  os << indent << "ShininessOverride: " << this->ShininessOverride << "\n";
+  os << indent << "GlobalAmbient: (" << this->GlobalAmbient[0] << ", " << this->GlobalAmbient[1]
+     << ", " << this->GlobalAmbient[2] << ")\n";
+  os << indent << "SpecularModel: " << (this->SpecularModel == BLINN_PHONG ? "BlinnPhong" : "Phong")
+     << "\n";
+  os << indent << "Clamp: " << this->Clamp << "\n";
+  os << indent << "TwoSided: " << this->TwoSided << "\n";
+  os << indent << "GenerateUnsignedCharColors: " << this->GenerateUnsignedCharColors << "\n";
+  os << indent << "ReportInvalid: " << this->ReportInvalid << "\n";
+  os << indent << "NumberOfInvalidPoints: " << this->NumberOfInvalidPoints << "\n";
+}

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPhongShading
+ * @brief   per-point colour of the lecture's Phong model, computed on the CPU
+ * (the reference twin of the Phong mapper)
+ *
+ * For every point with position p, unit normal n and unit vector v to the eye:
+ *
+ *   I = ka G + sum_i ka La_i
+ *         + sum_i att_i spot_i (kd Ld_i max(0, n.l_i) + ks Ls_i S_i)
+ *
+ * evaluated by the core's li::PhongShading (see li/PhongShading.h), with
+ * S_i = max(0, r_i.v)^alpha (Phong) or max(0, n.h_i)^alpha (Blinn-Phong), the
+ * attenuation att_i = 1/(a + b q + c q^2) and the spot factor for positional
+ * lights, and the result clamped to [0, 1] per channel unless Clamp is off.
+ *
+ * The output is the input plus a float RGB point array `PhongColor` and, with
+ * GenerateUnsignedCharColors, a uint8 RGB point array `PhongColorRGB`
+ * (round(255 clamp(I, 0, 1))), which is then made the active scalars for
+ * direct display (vtkMapper::SetColorModeToDirectScalars). Every input array
+ * is kept.
+ *
+ * Inputs, with the mapping of li::vtk (PhongMapping.h):
+ * - lights: Lights, or the Renderer's lights when Lights is null;
+ * - eye: Camera, or the Renderer's active camera, else EyePosition (with
+ *   EyeFocalPoint and EyeViewUp, which place headlights); a parallel
+ *   projection gives the constant v = Position - FocalPoint (normalized);
+ * - material: Property (ka = Ambient x AmbientColor, kd = Diffuse x
+ *   DiffuseColor, ks = Specular x SpecularColor, alpha = SpecularPower or
+ *   ShininessOverride when >= 0, not clamped to 128);
+ * - global ambient G: the Renderer's Ambient when a Renderer is set, else
+ *   GlobalAmbient;
+ * - normals: input array 0, by default the active point normals.
+ *
+ * Points with a zero or non-finite normal, non-finite coordinates, or at the
+ * eye get black, are counted in a warning and, with ReportInvalid, flagged (1)
+ * in a uint8 point array "InvalidNormals". Never NaN.
+ *
+ * Invalid light or material parameters give a vtkErrorMacro naming the light
+ * (index, type) or the vtkProperty field; the filter then fails and the output
+ * is the input without new arrays.
+ *
+ * Works on vtkDataSet and composite datasets; threaded with vtkSMPTools
+ * (result independent of the backend); progress and AbortExecute.
+ *
+ * @sa vtkReflectionVectors li::PhongShading li::vtk::ConvertLight vtkProperty
+ */
+#ifndef vtkPhongShading_h
+#define vtkPhongShading_h
+
+#include "LocalIlluminationFiltersModule.h" // for export macro
+#include "vtkPassInputTypeAlgorithm.h"
+
+class vtkCamera;
+class vtkLight;
+class vtkLightCollection;
+class vtkProperty;
+class vtkRenderer;
+
+class LOCALILLUMINATIONFILTERS_EXPORT vtkPhongShading : public vtkPassInputTypeAlgorithm
+{
+public:
+  static vtkPhongShading* New();
+  vtkTypeMacro(vtkPhongShading, vtkPassInputTypeAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SpecularModels
+  {
+    PHONG = 0,      ///< max(0, r.v)^alpha
+    BLINN_PHONG = 1 ///< max(0, n.h)^alpha
+  };
+
+  ///@{
+  /**
+   * The lights. When null, the Renderer's lights are used. Default: nullptr.
+   */
+  virtual void SetLights(vtkLightCollection* lights);
+  vtkGetObjectMacro(Lights, vtkLightCollection);
+  ///@}
+
+  ///@{
+  /**
+   * A renderer supplying the lights (when Lights is null), the camera (when
+   * Camera is null and the renderer has an active camera) and the global
+   * ambient (its Ambient, which replaces GlobalAmbient). Default: nullptr.
+   */
+  virtual void SetRenderer(vtkRenderer* renderer);
+  vtkGetObjectMacro(Renderer, vtkRenderer);
+  ///@}
+
+  ///@{
+  /**
+   * The camera: eye position (or view direction for a parallel projection)
+   * and the frame of headlights and camera lights. Default: nullptr.
+   */
+  virtual void SetCamera(vtkCamera* camera);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /**
+   * Add a light to Lights (created on first use), or empty it. For ParaView,
+   * whose light proxies are set one by one. RemoveAllLights leaves Lights an
+   * empty collection: no lights, not the Renderer's.
+   */
+  void AddLight(vtkLight* light);
+  void RemoveAllLights();
+  ///@}
+
+  ///@{
+  /**
+   * The viewer when there is no camera (neither Camera nor an active camera
+   * of Renderer): a perspective camera at EyePosition looking at
+   * EyeFocalPoint with EyeViewUp. It also places headlights and camera
+   * lights. Defaults: (0, 0, 1), (0, 0, 0) and (0, 1, 0), a default vtkCamera.
+   */
+  vtkSetVector3Macro(EyePosition, double);
+  vtkGetVector3Macro(EyePosition, double);
+  vtkSetVector3Macro(EyeFocalPoint, double);
+  vtkGetVector3Macro(EyeFocalPoint, double);
+  vtkSetVector3Macro(EyeViewUp, double);
+  vtkGetVector3Macro(EyeViewUp, double);
+  ///@}
+
+  ///@{
+  /**
+   * The material. Default: a vtkProperty created by the filter (VTK's
+   * defaults: Ambient 0, Diffuse 1, Specular 0, SpecularPower 1, white
+   * colours). Setting nullptr is an error at execution.
+   */
+  virtual void SetProperty(vtkProperty* property);
+  vtkGetObjectMacro(Property, vtkProperty);
+  ///@}
+
+  ///@{
+  /**
+   * The material's fields, forwarded to Property (created if null), for
+   * ParaView where a filter has no vtkProperty: ka = Ambient x AmbientColor,
+   * kd = Diffuse x DiffuseColor, ks = Specular x SpecularColor, and
+   * SpecularPower (clamped by vtkProperty to [0, 128]; see
+   * ShininessOverride). Defaults: vtkProperty's (0, 1, 0, white, 1).
+   */
+  void SetAmbient(double ambient);
+  void SetAmbientColor(double r, double g, double b);
+  void SetDiffuse(double diffuse);
+  void SetDiffuseColor(double r, double g, double b);
+  void SetSpecular(double specular);
+  void SetSpecularColor(double r, double g, double b);
+  void SetSpecularPower(double power);
+  ///@}
+
+  ///@{
+  /**
+   * Shininess alpha used instead of Property's SpecularPower when >= 0; not
+   * clamped to 128 (vtkProperty clamps SpecularPower to [0, 128]).
+   * Default: -1 (use SpecularPower).
+   */
+  vtkSetMacro(ShininessOverride, double);
+  vtkGetMacro(ShininessOverride, double);
+  ///@}
+
+  ///@{
+  /**
+   * Global ambient G (RGB), used when no Renderer is set. Default: (0, 0, 0).
+   */
+  vtkSetVector3Macro(GlobalAmbient, double);
+  vtkGetVector3Macro(GlobalAmbient, double);
+  ///@}
+
+  ///@{
+  /**
+   * Specular model: PHONG (max(0, r.v)^alpha) or BLINN_PHONG
+   * (max(0, n.h)^alpha). Default: PHONG.
+   */
+  vtkSetClampMacro(SpecularModel, int, PHONG, BLINN_PHONG);
+  vtkGetMacro(SpecularModel, int);
+  void SetSpecularModelToPhong() { this->SetSpecularModel(PHONG); }
+  void SetSpecularModelToBlinnPhong() { this->SetSpecularModel(BLINN_PHONG); }
+  ///@}
+
+  ///@{
+  /**
+   * Clamp each channel of the colour to [0, 1]; switch off for HDR output.
+   * Default: true.
+   */
+  vtkSetMacro(Clamp, bool);
+  vtkGetMacro(Clamp, bool);
+  vtkBooleanMacro(Clamp, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Flip the normal where it faces away from the eye (two-sided lighting).
+   * Default: false.
+   */
+  vtkSetMacro(TwoSided, bool);
+  vtkGetMacro(TwoSided, bool);
+  vtkBooleanMacro(TwoSided, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Also write `PhongColorRGB`, uint8 RGB = round(255 clamp(I, 0, 1)), and
+   * make it the active scalars. Default: false.
+   */
+  vtkSetMacro(GenerateUnsignedCharColors, bool);
+  vtkGetMacro(GenerateUnsignedCharColors, bool);
+  vtkBooleanMacro(GenerateUnsignedCharColors, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Add a uint8 point array "InvalidNormals", 1 where the point got black
+   * because its normal, coordinates or eye vector are unusable. Default: false.
+   */
+  vtkSetMacro(ReportInvalid, bool);
+  vtkGetMacro(ReportInvalid, bool);
+  vtkBooleanMacro(ReportInvalid, bool);
+  ///@}
+
+  /**
+   * Number of points shaded black for an unusable normal, position or eye
+   * vector in the last execution (summed over composite leaves).
+   */
+  vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
+
+  /**
+   * Includes the lights', renderer's, camera's and property's modification
+   * times.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPhongShading();
+
+  /// Property, created on first use by the forwarding setters.
+  vtkProperty* EnsureProperty();
+  ~vtkPhongShading() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkLightCollection* Lights = nullptr;
+  vtkRenderer* Renderer = nullptr;
+  vtkCamera* Camera = nullptr;
+  vtkProperty* Property = nullptr;
+  double EyePosition[3] = { 0.0, 0.0, 1.0 };
+  double EyeFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double EyeViewUp[3] = { 0.0, 1.0, 0.0 };
+  double ShininessOverride = -1.0;
+  double GlobalAmbient[3] = { 0.0, 0.0, 0.0 };
+  int SpecularModel = PHONG;
+  bool Clamp = true;
+  bool TwoSided = false;
+  bool GenerateUnsignedCharColors = false;
+  bool ReportInvalid = false;
+  vtkIdType NumberOfInvalidPoints = 0;
+
+private:
+  vtkPhongShading(const vtkPhongShading&) = delete;
+  void operator=(const vtkPhongShading&) = delete;
+};
+
+#endif

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkReflectionVectors
+ * @brief   per-point reflected light vectors r = 2(l.n)n - l, cos(theta) and
+ * cos(phi) of the lecture's Phong model, and the reflected eye vector
+ *
+ * For every point with position p and unit normal n (the input normals,
+ * normalized), and every light i that is switched on and not ambient-only:
+ *
+ * - l_i: unit vector from p to the light (point and spot lights: towards the
+ *   light's Position; distant lights: along Position - FocalPoint),
+ * - `Reflection_i` = r_i = 2(l_i.n)n - l_i, a unit vector (3 components),
+ * - `NdotL_i` = n.l_i = cos(theta_i), signed, not clamped (1 component),
+ * - `RdotV_i` = r_i.v = cos(phi_i), signed, not clamped, with v the unit vector
+ *   from p to the eye (1 component),
+ *
+ * and, independent of the lights, `ViewReflection` = 2(v.n)n - v, the eye
+ * vector reflected about n (the lookup direction of an environment map).
+ * i is the light's index in its vtkLightCollection, so switching a light off
+ * removes its arrays without renaming the others. Ambient-only lights (black
+ * diffuse and specular colours) have no direction and get no arrays. These
+ * arrays are geometry only: a spot's cone, attenuation and the colours do not
+ * change them (vtkPhongShading applies those), and the cosines are not
+ * clamped (n.l < 0: the light is behind the surface).
+ *
+ * Lights come from the Lights collection or, when that is null, from the
+ * Renderer's lights; they are mapped to the model by li::vtk::ConvertLight
+ * (see PhongMapping.h for the table, headlights and camera lights are resolved
+ * with the camera). The eye is the Camera's position (or the Renderer's active
+ * camera); with a parallel projection v is the constant unit vector
+ * Position - FocalPoint of the camera. Without a camera, v points to
+ * EyePosition.
+ *
+ * Normals are input array 0: by default the active point normals; choose
+ * another point array with
+ * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name).
+ * A point whose normal is zero or not finite, or whose coordinates are not
+ * finite, gets zero vectors and zero cosines (never NaN); their number is
+ * reported in a warning and, with ReportInvalid, they are flagged (1) in a
+ * uint8 point array "InvalidNormals". A point at a light's position or at the
+ * eye has no l or v: the affected outputs are zero there too.
+ *
+ * Invalid light parameters (see PhongMapping.h) give a vtkErrorMacro naming
+ * the light's index, type and the vtkLight field, e.g.
+ * "light 2 (spot): ConeAngle must be in (0, 90) degrees, got -5"; the filter
+ * then fails (RequestData returns 0) and the output is the input without any
+ * new array. The output always keeps every input array.
+ *
+ * Works on vtkDataSet and composite datasets (each vtkDataSet leaf is
+ * processed; warnings are summed over leaves). Threaded with vtkSMPTools; the
+ * result does not depend on the backend or thread count (each point is
+ * computed independently). Reports progress and honours AbortExecute.
+ *
+ * @sa vtkPhongShading li::vtk::ConvertLight vtkLight vtkLightCollection
+ */
+#ifndef vtkReflectionVectors_h
+#define vtkReflectionVectors_h
+
+#include "LocalIlluminationFiltersModule.h" // for export macro
+#include "vtkPassInputTypeAlgorithm.h"
+
+class vtkCamera;
+class vtkLight;
+class vtkLightCollection;
+class vtkRenderer;
+
+class LOCALILLUMINATIONFILTERS_EXPORT vtkReflectionVectors : public vtkPassInputTypeAlgorithm
+{
+public:
+  static vtkReflectionVectors* New();
+  vtkTypeMacro(vtkReflectionVectors, vtkPassInputTypeAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The lights. When null, the Renderer's lights are used. Default: nullptr.
+   */
+  virtual void SetLights(vtkLightCollection* lights);
+  vtkGetObjectMacro(Lights, vtkLightCollection);
+  ///@}
+
+  ///@{
+  /**
+   * A renderer supplying the lights (when Lights is null) and the camera
+   * (when Camera is null and the renderer has an active camera).
+   * Default: nullptr.
+   */
+  virtual void SetRenderer(vtkRenderer* renderer);
+  vtkGetObjectMacro(Renderer, vtkRenderer);
+  ///@}
+
+  ///@{
+  /**
+   * The camera: eye position (or view direction for a parallel projection),
+   * and the frame of headlights and camera lights. Default: nullptr.
+   */
+  virtual void SetCamera(vtkCamera* camera);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /**
+   * Add a light to Lights (created on first use), or empty it. For ParaView,
+   * whose light proxies are set one by one. RemoveAllLights leaves Lights an
+   * empty collection: no lights, not the Renderer's.
+   */
+  void AddLight(vtkLight* light);
+  void RemoveAllLights();
+  ///@}
+
+  ///@{
+  /**
+   * The viewer when there is no camera (neither Camera nor an active camera
+   * of Renderer): a perspective camera at EyePosition looking at
+   * EyeFocalPoint with EyeViewUp. It also places headlights and camera
+   * lights. Defaults: (0, 0, 1), (0, 0, 0) and (0, 1, 0), a default vtkCamera.
+   */
+  vtkSetVector3Macro(EyePosition, double);
+  vtkGetVector3Macro(EyePosition, double);
+  vtkSetVector3Macro(EyeFocalPoint, double);
+  vtkGetVector3Macro(EyeFocalPoint, double);
+  vtkSetVector3Macro(EyeViewUp, double);
+  vtkGetVector3Macro(EyeViewUp, double);
+  ///@}
+
+  ///@{
+  /**
+   * Produce `Reflection_i` (unit r_i, 3 components) for each light.
+   * Default: true.
+   */
+  vtkSetMacro(ComputeReflection, bool);
+  vtkGetMacro(ComputeReflection, bool);
+  vtkBooleanMacro(ComputeReflection, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Produce `NdotL_i` (cos theta_i = n.l_i, signed) for each light.
+   * Default: true.
+   */
+  vtkSetMacro(ComputeNdotL, bool);
+  vtkGetMacro(ComputeNdotL, bool);
+  vtkBooleanMacro(ComputeNdotL, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Produce `RdotV_i` (cos phi_i = r_i.v, signed) for each light.
+   * Default: true.
+   */
+  vtkSetMacro(ComputeRdotV, bool);
+  vtkGetMacro(ComputeRdotV, bool);
+  vtkBooleanMacro(ComputeRdotV, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Produce `ViewReflection` = 2(v.n)n - v (unit, 3 components), the eye
+   * vector reflected about the normal. Default: false.
+   */
+  vtkSetMacro(ComputeViewReflection, bool);
+  vtkGetMacro(ComputeViewReflection, bool);
+  vtkBooleanMacro(ComputeViewReflection, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Add a uint8 point array "InvalidNormals", 1 where the normal is zero or
+   * not finite or the point is not finite. Default: false.
+   */
+  vtkSetMacro(ReportInvalid, bool);
+  vtkGetMacro(ReportInvalid, bool);
+  vtkBooleanMacro(ReportInvalid, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Precision of the output arrays: vtkAlgorithm::SINGLE_PRECISION (float),
+   * DOUBLE_PRECISION (double) or DEFAULT_PRECISION (that of the normals
+   * array; float when it is neither float nor double). The computation is
+   * always in double. Default: DEFAULT_PRECISION.
+   */
+  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPrecision, int);
+  ///@}
+
+  /**
+   * Number of points with a zero or non-finite normal or non-finite
+   * coordinates in the last execution (summed over composite leaves).
+   */
+  vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
+
+  /**
+   * Includes the lights', renderer's and camera's modification times.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkReflectionVectors();
+  ~vtkReflectionVectors() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkLightCollection* Lights = nullptr;
+  vtkRenderer* Renderer = nullptr;
+  vtkCamera* Camera = nullptr;
+  double EyePosition[3] = { 0.0, 0.0, 1.0 };
+  double EyeFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double EyeViewUp[3] = { 0.0, 1.0, 0.0 };
+  bool ComputeReflection = true;
+  bool ComputeNdotL = true;
+  bool ComputeRdotV = true;
+  bool ComputeViewReflection = false;
+  bool ReportInvalid = false;
+  int OutputPrecision = DEFAULT_PRECISION;
+  vtkIdType NumberOfInvalidPoints = 0;
+
+private:
+  vtkReflectionVectors(const vtkReflectionVectors&) = delete;
+  void operator=(const vtkReflectionVectors&) = delete;
+};
+
+#endif

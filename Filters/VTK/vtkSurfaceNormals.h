@@ -1,0 +1,296 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSurfaceNormals
+ * @brief   point and cell normals of polygon meshes: four weightings,
+ *          splitting along sharp edges, consistent and outward orientation
+ *
+ * vtkSurfaceNormals is a replacement for vtkPolyDataNormals built on the
+ * VTK-free core (li::FaceNormals, li::PointNormals in li/SurfaceNormals.h;
+ * li::OrientConsistently, li::AutoOrient, li::SplitSharpEdges in
+ * li/MeshTopology.h). A point normal is the weighted sum of the normals of the
+ * polygons around the point (WeightingMode), normalized. The result never
+ * holds NaN and does not depend on the number of threads (bit-identical).
+ *
+ * Input: vtkPolyData, or any vtkCompositeDataSet of vtkPolyData (e.g.
+ * vtkMultiBlockDataSet, vtkPartitionedDataSetCollection): each polydata block
+ * is processed on its own and the output has the input's composite structure.
+ * A block that is not vtkPolyData is passed through unchanged with a warning
+ * (apply vtkDataSetSurfaceFilter to it first).
+ *
+ * Output:
+ * - "Normals" point array (ComputePointNormals) and/or cell array
+ *   (ComputeCellNormals), set as the active normals, float or double
+ *   (OutputPrecision). An input array of that name is replaced; every other
+ *   input point, cell and field array is kept.
+ * - Polygons keep their order and their cell data. With Consistency,
+ *   AutoOrientNormals or FlipNormals, a polygon's point order may be reversed,
+ *   so that each output polygon's right-hand normal is its output normal.
+ * - Triangle strips are decomposed into triangles (as vtkTriangleStrip does,
+ *   keeping the strip's orientation) and output as polygons after the input
+ *   polygons; each triangle gets its strip's cell data. This is what
+ *   vtkPolyDataNormals does.
+ * - Vertices and lines pass through unchanged with their cell data. Their cell
+ *   normals are (0, 0, 0) (vtkPolyDataNormals writes an arbitrary (1, 0, 0)).
+ * - With Splitting, points on sharp edges are duplicated; a duplicate gets a
+ *   copy of its original point's data (all arrays, vtkGhostType included).
+ *   Point numbering of the duplicates is vtkPolyDataNormals'.
+ * - Points stay as they are, except points of another type than float and
+ *   double (or not stored as contiguous xyz), which become double points.
+ *
+ * Degenerate polygons (fewer than 3 points, zero area, repeated or collinear
+ * points, NaN/Inf coordinates, ids out of range) contribute nothing, and a
+ * point with no valid polygon (also a point used only by vertices or lines)
+ * gets the normal (0, 0, 0). Both are counted and reported in one warning each;
+ * ReportInvalid flags them in uint8 arrays. Splitting never duplicates a point
+ * for a degenerate polygon (vtkPolyDataNormals does, which only adds points
+ * without a normal). A mesh without polygons (empty, or
+ * lines only) gives a warning and all-zero normals, so that the output always
+ * has the same arrays (pieces of a partitioned mesh must agree).
+ *
+ * Ghost cells (vtkGhostType) take part in the accumulation like any other
+ * cell, so a point on a partition seam gets contributions from the polygons
+ * of the neighbouring piece. When the pipeline asks for more than one piece,
+ * or the input is composite (its partitions are pieces too, e.g. after
+ * vtkGhostCellsGenerator), the filter asks its input for one ghost level more
+ * than requested from it (RequestUpdateExtent), so a partitioned mesh gets the
+ * normals of the whole mesh at every non-ghost point. Ghost cells and points
+ * are kept in the output with their vtkGhostType flags, as other VTK filters
+ * do. (Consistency and AutoOrientNormals work per piece: a partitioned mesh
+ * must come consistently oriented for its pieces to agree.) Note: this VTK
+ * 9.2's vtkGhostCellsGenerator links polydata partitions only when they carry
+ * point global ids.
+ *
+ * Nothing is computed that the output does not need: no polygon normals or
+ * topology unless cell normals, splitting or orientation ask for them, no
+ * masks unless ReportInvalid, and with ComputePointNormals and
+ * ComputeCellNormals both off the input passes through untouched.
+ *
+ * Progress is reported between the stages (orientation, polygon normals,
+ * splitting, point normals, output) and the filter checks for abort between
+ * them; a stage itself runs to its end. An aborted execution leaves the output
+ * empty.
+ *
+ * @sa vtkPolyDataNormals vtkTriangleMeshPointNormals vtkImplicitNormals
+ */
+#ifndef vtkSurfaceNormals_h
+#define vtkSurfaceNormals_h
+
+#include "LocalIlluminationFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkPolyData;
+
+class LOCALILLUMINATIONFILTERS_EXPORT vtkSurfaceNormals : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSurfaceNormals* New();
+  vtkTypeMacro(vtkSurfaceNormals, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How the normals of the polygons around a point are weighted.
+  enum WeightingModes
+  {
+    UNIFORM = 0, ///< each polygon once, as vtkPolyDataNormals
+    AREA = 1,    ///< by polygon area, as vtkTriangleMeshPointNormals
+    ANGLE = 2,   ///< by the polygon's angle at the point (Thurmer & Wuthrich 1998)
+    MAX = 3      ///< sin(angle) / (|e1| |e2|) (Max 1999): exact on a sphere
+  };
+
+  ///@{
+  /**
+   * The weighting of point normals: UNIFORM, AREA, ANGLE or MAX.
+   * Default: MAX, the most accurate one measured: on sphere meshes of 1M
+   * triangles its mean/max error against the analytic normal is
+   * 1.3e-4/4.5e-4 degrees, against 3.9e-4/0.015 (uniform), 6.3e-4/0.014
+   * (area) and 3.0e-4/0.0019 (angle); with vertices jittered by a quarter
+   * edge 1.5e-4/1.0e-3 against 0.025/0.077, 0.040/0.13 and 0.017/0.058
+   * (PLATFORM.md). It costs one division per corner more than AREA.
+   */
+  vtkSetClampMacro(WeightingMode, int, UNIFORM, MAX);
+  vtkGetMacro(WeightingMode, int);
+  void SetWeightingModeToUniform() { this->SetWeightingMode(UNIFORM); }
+  void SetWeightingModeToArea() { this->SetWeightingMode(AREA); }
+  void SetWeightingModeToAngle() { this->SetWeightingMode(ANGLE); }
+  void SetWeightingModeToMax() { this->SetWeightingMode(MAX); }
+  const char* GetWeightingModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Compute the "Normals" point array. Default: true.
+   */
+  vtkSetMacro(ComputePointNormals, bool);
+  vtkGetMacro(ComputePointNormals, bool);
+  vtkBooleanMacro(ComputePointNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Compute the "Normals" cell array (the unit normal of each polygon; (0,0,0)
+   * for vertices, lines and degenerate polygons). Default: false.
+   */
+  vtkSetMacro(ComputeCellNormals, bool);
+  vtkGetMacro(ComputeCellNormals, bool);
+  vtkBooleanMacro(ComputeCellNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Duplicate points along sharp edges (dihedral angle above FeatureAngle),
+   * boundary and non-manifold edges, so that point normals do not blend
+   * across them (the look of a cube, a cylinder's rim). Changes the number of
+   * points. Only used with ComputePointNormals. Default: true, as
+   * vtkPolyDataNormals and ParaView's Generate Surface Normals, so that a
+   * pipeline switching filters renders the same; turn it off to keep the
+   * input's points (smooth shading, point data aligned with the input).
+   */
+  vtkSetMacro(Splitting, bool);
+  vtkGetMacro(Splitting, bool);
+  vtkBooleanMacro(Splitting, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The angle in degrees, in [0, 180], between two polygons' normals above
+   * which their shared edge is sharp (Splitting). Default: 30, as
+   * vtkPolyDataNormals.
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Reverse polygons so that neighbours agree in orientation (each connected
+   * piece keeps the orientation of its lowest-id polygon). Default: true, as
+   * vtkPolyDataNormals.
+   */
+  vtkSetMacro(Consistency, bool);
+  vtkGetMacro(Consistency, bool);
+  vtkBooleanMacro(Consistency, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Make the normals of each closed connected piece point outward (by the sign
+   * of its volume), after making it consistent (implies Consistency). An open
+   * piece has no outside: it keeps the orientation of most of its input area
+   * (a lone triangle is never flipped). See li::AutoOrient. Default: false.
+   */
+  vtkSetMacro(AutoOrientNormals, bool);
+  vtkGetMacro(AutoOrientNormals, bool);
+  vtkBooleanMacro(AutoOrientNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Reverse every polygon and so every normal, after the orientation steps
+   * (with AutoOrientNormals: inward). Point and cell normals are flipped alike,
+   * with or without Consistency. Default: false.
+   */
+  vtkSetMacro(FlipNormals, bool);
+  vtkGetMacro(FlipNormals, bool);
+  vtkBooleanMacro(FlipNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Let Consistency and AutoOrientNormals propagate the orientation across
+   * non-manifold edges (three or more polygons); off, those edges stop the
+   * traversal. Default: true, as vtkPolyDataNormals.
+   */
+  vtkSetMacro(NonManifoldTraversal, bool);
+  vtkGetMacro(NonManifoldTraversal, bool);
+  vtkBooleanMacro(NonManifoldTraversal, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Precision of the "Normals" arrays: vtkAlgorithm::SINGLE_PRECISION (float),
+   * DOUBLE_PRECISION (double) or DEFAULT_PRECISION (that of the input points;
+   * float when the input has none). Sums are always accumulated in double.
+   * Default: DEFAULT_PRECISION.
+   */
+  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPrecision, int);
+  ///@}
+
+  ///@{
+  /**
+   * Add uint8 arrays "InvalidNormals": a point array (1 = the point has no
+   * normal) with ComputePointNormals, a cell array (1 = a degenerate polygon;
+   * vertices and lines are 0) with ComputeCellNormals. Default: false.
+   */
+  vtkSetMacro(ReportInvalid, bool);
+  vtkGetMacro(ReportInvalid, bool);
+  vtkBooleanMacro(ReportInvalid, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Threads of the normal kernels and of the region labelling of Splitting
+   * (std::thread). 0 uses
+   * vtkSMPTools::GetEstimatedNumberOfThreads(): 1 with VTK's default
+   * Sequential backend, the thread pool's size with STDThread or TBB. The
+   * result is bit-identical for every value. Consistency and AutoOrientNormals
+   * are serial.
+   * Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * What the last execution found, summed over the blocks of a composite
+   * input: degenerate polygons, points without a normal, polygons reversed
+   * (by Consistency, AutoOrientNormals and FlipNormals together), points added
+   * by Splitting.
+   */
+  vtkGetMacro(NumberOfDegenerateCells, vtkIdType);
+  vtkGetMacro(NumberOfPointsWithoutNormal, vtkIdType);
+  vtkGetMacro(NumberOfReversedCells, vtkIdType);
+  vtkGetMacro(NumberOfSplitPoints, vtkIdType);
+  ///@}
+
+  vtkTypeBool ProcessRequest(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+protected:
+  vtkSurfaceNormals();
+  ~vtkSurfaceNormals() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  virtual int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Normals of one polydata; progress is mapped into [progressBegin, progressEnd].
+  bool Execute(vtkPolyData* input, vtkPolyData* output, double progressBegin, double progressEnd);
+
+  int WeightingMode = MAX;
+  bool ComputePointNormals = true;
+  bool ComputeCellNormals = false;
+  bool Splitting = true;
+  double FeatureAngle = 30.0;
+  bool Consistency = true;
+  bool AutoOrientNormals = false;
+  bool FlipNormals = false;
+  bool NonManifoldTraversal = true;
+  int OutputPrecision = DEFAULT_PRECISION;
+  bool ReportInvalid = false;
+  int NumberOfThreads = 0;
+
+  vtkIdType NumberOfDegenerateCells = 0;
+  vtkIdType NumberOfPointsWithoutNormal = 0;
+  vtkIdType NumberOfReversedCells = 0;
+  vtkIdType NumberOfSplitPoints = 0;
+
+private:
+  vtkSurfaceNormals(const vtkSurfaceNormals&) = delete;
+  void operator=(const vtkSurfaceNormals&) = delete;
+};
+
+#endif

@@ -1,0 +1,749 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PhongShaderGenerator.h"
+
+#include "PhongLightsGLSL.h"
+#include "PhongMapping.h"
+#include "PhongTermsGLSL.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkInformation.h"
+#include "vtkLightingMapPass.h"
+#include "vtkMatrix4x4.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+
+#include <glm/geometric.hpp>
+
+#include <sstream>
+
+namespace li
+{
+namespace vtk
+{
+namespace
+{
+
+/// The sections of an embedded .glsl file: "//LI::Section <name>" starts one.
+const std::map<std::string, std::string>& Sections()
+{
+  static const std::map<std::string, std::string> sections = []
+  {
+    std::map<std::string, std::string> result;
+    const std::string marker = "//LI::Section ";
+    for (const char* file : { PhongTermsGLSL, PhongLightsGLSL })
+    {
+      const std::string text = file;
+      std::size_t start = text.find(marker);
+      while (start != std::string::npos)
+      {
+        const std::size_t nameEnd = text.find('\n', start);
+        const std::string name =
+          text.substr(start + marker.size(), nameEnd - start - marker.size());
+        const std::size_t next = text.find(marker, nameEnd);
+        result[name] =
+          text.substr(nameEnd + 1, (next == std::string::npos ? text.size() : next) - nameEnd - 1);
+        start = next;
+      }
+    }
+    return result;
+  }();
+  return sections;
+}
+
+std::string Section(const std::string& name)
+{
+  const auto& sections = Sections();
+  const auto it = sections.find(name);
+  return it == sections.end() ? "#error missing GLSL section " + name + "\n" : it->second;
+}
+
+void ReplaceAll(std::string& text, const std::string& what, const std::string& with)
+{
+  vtkShaderProgram::Substitute(text, what, with, true);
+}
+
+const char* TypeName(li::LightType type)
+{
+  switch (type)
+  {
+    case li::LightType::Distant:
+      return "distant";
+    case li::LightType::Point:
+      return "point";
+    case li::LightType::Spot:
+      return "spot";
+    case li::LightType::Ambient:
+      break;
+  }
+  return "ambient";
+}
+
+/// A per-type loop function (DistantLights, PointLights, SpotLights) with its tokens replaced.
+std::string TypeLoop(const PhongSignature& s, li::LightType type, int count)
+{
+  const std::string name = TypeName(type);
+  std::string section = type == li::LightType::Distant ? "DistantLights"
+    : type == li::LightType::Point                     ? "PointLights"
+                                                       : "SpotLights";
+  std::string code = Section(section);
+  ReplaceAll(code, "@COUNT@", std::to_string(count));
+  ReplaceAll(code,
+    "@ATTENUATION@(" + name + ")",
+    s.Attenuation ? "Attenuation(li_" + name + "Attenuation[i], length(toLight))" : "1.0");
+  ReplaceAll(code,
+    "@ADD@(" + name + ")",
+    s.Specular ? "AddLight(n, v, l, factor, li_" + name + "Diffuse[i], li_" + name +
+        "Specular[i], diffuseSum, specularSum)"
+               : "AddLightDiffuse(n, l, factor, li_" + name + "Diffuse[i], diffuseSum)");
+  return code;
+}
+
+/// The functions the lights of `s` need, in dependency order.
+std::string LightFunctions(const PhongSignature& s)
+{
+  std::ostringstream os;
+  const bool all = !s.Specialize;
+  const bool specular = all || s.Specular;
+  const bool spot = all || s.Spot > 0;
+  if (specular || spot)
+  {
+    os << Section("ShadingPow");
+  }
+  os << Section("LambertDiffuse");
+  if (specular)
+  {
+    if (s.Model == li::SpecularModel::Phong)
+    {
+      os << Section("Reflect") << Section("PhongSpecular");
+    }
+    else
+    {
+      os << Section("BlinnPhongSpecular");
+    }
+  }
+  if (all || (s.Attenuation && (s.Point > 0 || s.Spot > 0)))
+  {
+    os << Section("Attenuation");
+  }
+  if (spot)
+  {
+    os << Section("SpotFactor");
+  }
+  if (specular)
+  {
+    std::string add = Section("AddLight");
+    ReplaceAll(add,
+      "  //LI::SpecularTerm\n",
+      Section(s.Model == li::SpecularModel::Phong ? "PhongTerm" : "BlinnPhongTerm"));
+    os << add;
+  }
+  else
+  {
+    os << Section("AddLightDiffuse");
+  }
+  if (all)
+  {
+    os << Section("AllLights");
+  }
+  else
+  {
+    if (s.Distant > 0)
+    {
+      os << TypeLoop(s, li::LightType::Distant, s.Distant);
+    }
+    if (s.Point > 0)
+    {
+      os << TypeLoop(s, li::LightType::Point, s.Point);
+    }
+    if (s.Spot > 0)
+    {
+      os << TypeLoop(s, li::LightType::Spot, s.Spot);
+    }
+  }
+  return os.str();
+}
+
+bool HasDirectLights(const PhongSignature& s)
+{
+  return s.HaveNormals && (!s.Specialize || s.Distant + s.Point + s.Spot > 0);
+}
+
+/// Calls of the per-type loops, summing into `diffuse` and `specular`.
+std::string LightCalls(const PhongSignature& s,
+  const std::string& n,
+  const std::string& diffuse,
+  const std::string& specular)
+{
+  std::ostringstream os;
+  const std::string args = "(li_p, " + n + ", li_v, " + diffuse + ", " + specular + ");\n";
+  if (!s.Specialize)
+  {
+    os << "  AddAllLights" << args;
+    return os.str();
+  }
+  if (s.Distant > 0)
+  {
+    os << "  AddDistantLights" << args;
+  }
+  if (s.Point > 0)
+  {
+    os << "  AddPointLights" << args;
+  }
+  if (s.Spot > 0)
+  {
+    os << "  AddSpotLights" << args;
+  }
+  return os.str();
+}
+
+std::string EyeVector(const std::string& position)
+{
+  return "  vec3 li_v = li_cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : SafeNormalize(-" + position +
+    ");\n";
+}
+
+void SetVec3(vtkShaderProgram* program, const char* name, const glm::dvec3& v)
+{
+  const float f[3] = { static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z) };
+  program->SetUniform3f(name, f);
+}
+
+glm::dvec3 Unit(const glm::dvec3& v)
+{
+  const li::NormalResult<double> n = li::SafeNormalize(v);
+  return n.normal;
+}
+
+/// Uniform arrays, filled per light.
+struct Arrays
+{
+  std::vector<float> Position, Direction, Diffuse, Specular, Attenuation, Cone;
+  std::vector<int> Type;
+  void Add(const li::Light<double>& light)
+  {
+    const glm::dvec3 direction =
+      light.type == li::LightType::Point ? glm::dvec3(0.0) : Unit(light.direction);
+    for (const auto& [target, v] :
+      { std::pair<std::vector<float>*, glm::dvec3>{ &this->Position, light.position },
+        { &this->Direction, direction },
+        { &this->Diffuse, light.diffuse },
+        { &this->Specular, light.specular },
+        { &this->Attenuation, light.attenuation } })
+    {
+      target->push_back(static_cast<float>(v.x));
+      target->push_back(static_cast<float>(v.y));
+      target->push_back(static_cast<float>(v.z));
+    }
+    this->Cone.push_back(static_cast<float>(light.cosCutoff));
+    this->Cone.push_back(static_cast<float>(light.spotExponent));
+    this->Type.push_back(light.type == li::LightType::Distant ? 1
+        : light.type == li::LightType::Point                  ? 2
+                                                              : 3);
+  }
+  int Count() const { return static_cast<int>(this->Type.size()); }
+  void Set(vtkShaderProgram* program, const std::string& prefix, bool all) const
+  {
+    const int n = this->Count();
+    if (n == 0)
+    {
+      return;
+    }
+    auto name = [&prefix](const char* field) { return prefix + field; };
+    program->SetUniform3fv(name("Diffuse").c_str(), n, this->Diffuse.data());
+    program->SetUniform3fv(name("Specular").c_str(), n, this->Specular.data());
+    program->SetUniform3fv(name("Attenuation").c_str(), n, this->Attenuation.data());
+    program->SetUniform3fv(name("Position").c_str(), n, this->Position.data());
+    program->SetUniform2fv(name("Cone").c_str(), n, this->Cone.data());
+    if (all)
+    {
+      program->SetUniform3fv(name("Direction").c_str(), n, this->Direction.data());
+      program->SetUniform1iv(name("Type").c_str(), n, this->Type.data());
+    }
+    else if (prefix == "li_distant")
+    {
+      program->SetUniform3fv(name("Direction").c_str(), n, this->Direction.data());
+    }
+    else if (prefix == "li_spot")
+    {
+      program->SetUniform3fv(name("Axis").c_str(), n, this->Direction.data());
+    }
+  }
+};
+
+} // namespace
+
+bool PhongSignature::operator==(const PhongSignature& o) const
+{
+  return this->Lit == o.Lit && this->Specialize == o.Specialize && this->PerVertex == o.PerVertex &&
+    this->VtkColors == o.VtkColors && this->HaveNormals == o.HaveNormals &&
+    this->Distant == o.Distant && this->Point == o.Point && this->Spot == o.Spot &&
+    this->Attenuation == o.Attenuation && this->Specular == o.Specular && this->Model == o.Model &&
+    this->Clamp == o.Clamp;
+}
+
+std::string PhongSignature::ToString() const
+{
+  std::ostringstream os;
+  if (!this->Lit)
+  {
+    return "unlit (VTK's code)";
+  }
+  os << (this->Specialize ? "specialized" : "all-features")
+     << (this->PerVertex ? " per-vertex" : " per-fragment") << " distant=" << this->Distant
+     << " point=" << this->Point << " spot=" << this->Spot
+     << (this->Attenuation ? " attenuation" : "")
+     << (this->Specular
+            ? (this->Model == li::SpecularModel::Phong ? " specular=phong" : " specular=blinn")
+            : "")
+     << (this->Clamp ? " clamp" : "") << (this->VtkColors ? " vtk-colors" : "")
+     << (this->HaveNormals ? "" : " no-normals");
+  return os.str();
+}
+
+PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
+  vtkActor* actor,
+  const PhongSettings& settings,
+  bool lit,
+  bool haveNormals,
+  bool perVertexPossible,
+  bool vtkColors,
+  std::string& error)
+{
+  PhongSignature s;
+  s.Lit = lit;
+  if (!lit)
+  {
+    return s;
+  }
+  s.Specialize = settings.Specialize;
+  s.Model = settings.Specular;
+  s.Clamp = settings.Clamp;
+  s.VtkColors = vtkColors;
+  s.HaveNormals = haveNormals;
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  this->Parallel = camera->GetParallelProjection() != 0;
+  std::vector<li::Light<double>> world;
+  std::string why;
+  if (!ConvertLights(renderer->GetLights(), camera, world, why))
+  {
+    error = "lights ignored: " + why;
+    world.clear();
+  }
+  if (!ConvertMaterial(actor->GetProperty(), settings.Shininess, this->Material, why))
+  {
+    error += std::string(error.empty() ? "" : "; ") + "material is black: " + why;
+    this->Material.ka = this->Material.kd = this->Material.ks = glm::dvec3(0.0);
+    this->Material.shininess = 1.0;
+  }
+  this->AmbientLight = settings.UseGlobalAmbient ? settings.GlobalAmbient : GlobalAmbient(renderer);
+
+  // World to view coordinates (rigid: VTK's view transform).
+  vtkMatrix4x4* view = camera->GetModelViewTransformMatrix();
+  auto point = [view](const glm::dvec3& p)
+  {
+    const double in[4] = { p.x, p.y, p.z, 1.0 };
+    double out[4];
+    view->MultiplyPoint(in, out);
+    return glm::dvec3(out[0], out[1], out[2]);
+  };
+  auto vector = [view](const glm::dvec3& d)
+  {
+    const double in[4] = { d.x, d.y, d.z, 0.0 };
+    double out[4];
+    view->MultiplyPoint(in, out);
+    return glm::dvec3(out[0], out[1], out[2]);
+  };
+
+  this->Lights.clear();
+  bool anySpecularLight = false;
+  int ignored = 0;
+  for (const li::Light<double>& light : world)
+  {
+    this->AmbientLight += light.ambient;
+    if (light.type == li::LightType::Ambient || !haveNormals)
+    {
+      continue; // folded into the ambient constant; no code
+    }
+    if (static_cast<int>(this->Lights.size()) >= MaximumNumberOfLights)
+    {
+      ++ignored;
+      continue;
+    }
+    li::Light<double> v = light;
+    v.position = point(light.position);
+    v.direction = vector(light.direction);
+    this->Lights.push_back(v);
+    anySpecularLight = anySpecularLight || li::MaxAbs(light.specular) > 0.0;
+    switch (light.type)
+    {
+      case li::LightType::Distant:
+        ++s.Distant;
+        break;
+      case li::LightType::Point:
+        ++s.Point;
+        break;
+      case li::LightType::Spot:
+        ++s.Spot;
+        break;
+      case li::LightType::Ambient:
+        break;
+    }
+    if (light.type != li::LightType::Distant && light.attenuation != glm::dvec3(1.0, 0.0, 0.0))
+    {
+      s.Attenuation = true;
+    }
+  }
+  if (ignored > 0)
+  {
+    error += std::string(error.empty() ? "" : "; ") + std::to_string(ignored) +
+      " lights beyond the maximum of " + std::to_string(MaximumNumberOfLights) + " ignored";
+  }
+  s.Specular = anySpecularLight && li::MaxAbs(this->Material.ks) > 0.0;
+  s.PerVertex = settings.PerVertex && perVertexPossible && !this->Lights.empty();
+  if (!s.Specialize)
+  {
+    // One shader for every scene: only the settings are part of the signature.
+    s.Distant = s.Point = s.Spot = 0;
+    s.Attenuation = s.Specular = true;
+    s.PerVertex = settings.PerVertex && perVertexPossible && haveNormals;
+  }
+  return s;
+}
+
+std::string PhongShaderGenerator::UniformDeclarations(const PhongSignature& s, bool vertexStage)
+{
+  std::ostringstream os;
+  const bool lightsHere = HasDirectLights(s) && (vertexStage == s.PerVertex);
+  const bool all = !s.Specialize;
+  if (!vertexStage)
+  {
+    os << "uniform vec3 li_ambient; // ka (G + sum La), folded on the CPU\n";
+    if (s.VtkColors)
+    {
+      os << "uniform vec3 li_ambientLight; // G + sum La\n";
+    }
+    if (HasDirectLights(s))
+    {
+      os << "uniform vec3 li_kd;\n";
+      if (s.Specular)
+      {
+        os << "uniform vec3 li_ks;\n";
+      }
+    }
+  }
+  if (!lightsHere)
+  {
+    return os.str();
+  }
+  os << "uniform int li_cameraParallel;\n";
+  if (s.Specular)
+  {
+    os << "uniform float li_shininess;\n";
+  }
+  if (all)
+  {
+    const int n = MaximumNumberOfLights;
+    os << "uniform int li_lightCount;\n"
+       << "uniform int li_lightType[" << n << "];\n"
+       << "uniform vec3 li_lightPosition[" << n << "];\n"
+       << "uniform vec3 li_lightDirection[" << n << "];\n"
+       << "uniform vec3 li_lightDiffuse[" << n << "];\n"
+       << "uniform vec3 li_lightSpecular[" << n << "];\n"
+       << "uniform vec3 li_lightAttenuation[" << n << "];\n"
+       << "uniform vec2 li_lightCone[" << n << "];\n";
+    return os.str();
+  }
+  auto arrays = [&os, &s](const char* type, int count, bool positional, bool spot)
+  {
+    if (count == 0)
+    {
+      return;
+    }
+    const std::string prefix = std::string("uniform vec3 li_") + type;
+    const std::string size = "[" + std::to_string(count) + "];\n";
+    os << prefix << "Diffuse" << size;
+    if (s.Specular)
+    {
+      os << prefix << "Specular" << size;
+    }
+    if (!positional)
+    {
+      os << prefix << "Direction" << size;
+      return;
+    }
+    os << prefix << "Position" << size;
+    if (s.Attenuation)
+    {
+      os << prefix << "Attenuation" << size;
+    }
+    if (spot)
+    {
+      os << prefix << "Axis" << size << "uniform vec2 li_" << type << "Cone" << size;
+    }
+  };
+  arrays("distant", s.Distant, false, false);
+  arrays("point", s.Point, true, false);
+  arrays("spot", s.Spot, true, true);
+  return os.str();
+}
+
+void PhongShaderGenerator::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*>& shaders,
+  const PhongSignature& s)
+{
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  const bool direct = HasDirectLights(s);
+
+  std::ostringstream fsDec;
+  fsDec << "// LocalIllumination Phong lighting: " << s.ToString() << "\n"
+        << UniformDeclarations(s, false);
+  if (s.Clamp)
+  {
+    fsDec << Section("Saturate");
+  }
+  if (direct)
+  {
+    fsDec << Section("SafeNormalize");
+  }
+
+  std::ostringstream fsImpl;
+  const std::string ambient = s.VtkColors ? "ambientColor * li_ambientLight" : "li_ambient";
+  const std::string kd = s.VtkColors ? "diffuseColor" : "li_kd";
+  if (!direct)
+  {
+    fsImpl << "  vec3 li_color = " << ambient << ";\n";
+  }
+  else if (s.PerVertex)
+  {
+    // Gouraud: the sums come from the vertex shader, one pair per side.
+    std::ostringstream vsDec;
+    vsDec << "//VTK::Light::Dec\n"
+          << "// LocalIllumination Phong lighting, per vertex: " << s.ToString() << "\n"
+          << UniformDeclarations(s, true) << Section("SafeNormalize") << LightFunctions(s)
+          << "out vec3 li_diffuseFront;\nout vec3 li_diffuseBack;\n";
+    if (s.Specular)
+    {
+      vsDec << "out vec3 li_specularFront;\nout vec3 li_specularBack;\n";
+    }
+    std::ostringstream vsImpl;
+    vsImpl << "  vec3 li_p = vertexVCVSOutput.xyz;\n"
+           << "  vec3 li_n = SafeNormalize(normalVCVSOutput);\n"
+           << EyeVector("li_p") << "  li_diffuseFront = vec3(0.0);\n"
+           << "  li_diffuseBack = vec3(0.0);\n";
+    if (s.Specular)
+    {
+      vsImpl << "  li_specularFront = vec3(0.0);\n  li_specularBack = vec3(0.0);\n"
+             << LightCalls(s, "li_n", "li_diffuseFront", "li_specularFront")
+             << LightCalls(s, "-li_n", "li_diffuseBack", "li_specularBack");
+    }
+    else
+    {
+      vsImpl << "  vec3 li_unused = vec3(0.0);\n"
+             << LightCalls(s, "li_n", "li_diffuseFront", "li_unused")
+             << LightCalls(s, "-li_n", "li_diffuseBack", "li_unused");
+    }
+    vsImpl << "  //VTK::Light::Impl\n";
+    vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec", vsDec.str(), false);
+    vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl", vsImpl.str(), false);
+
+    fsDec << "in vec3 li_diffuseFront;\nin vec3 li_diffuseBack;\n";
+    if (s.Specular)
+    {
+      fsDec << "in vec3 li_specularFront;\nin vec3 li_specularBack;\n";
+    }
+    fsImpl << "  vec3 li_diffuseSum = gl_FrontFacing ? li_diffuseFront : li_diffuseBack;\n";
+    if (s.Specular)
+    {
+      fsImpl << "  vec3 li_specularSum = gl_FrontFacing ? li_specularFront : li_specularBack;\n";
+    }
+    fsImpl << "  vec3 li_color = " << ambient << " + " << kd << " * li_diffuseSum"
+           << (s.Specular ? " + li_ks * li_specularSum" : "") << ";\n";
+  }
+  else
+  {
+    fsDec << LightFunctions(s);
+    fsImpl << "  vec3 li_p = vertexVC.xyz;\n"
+           << "  vec3 li_n = normalVCVSOutput; // unit, or zero (SafeNormalize)\n"
+           << EyeVector("li_p") << "  vec3 li_diffuseSum = vec3(0.0);\n"
+           << "  vec3 li_specularSum = vec3(0.0);\n"
+           << LightCalls(s, "li_n", "li_diffuseSum", "li_specularSum")
+           << "  vec3 li_color = " << ambient << " + " << kd << " * li_diffuseSum"
+           << (s.Specular ? " + li_ks * li_specularSum" : "") << ";\n";
+  }
+  if (s.Clamp)
+  {
+    fsImpl << "  li_color = Saturate(li_color);\n";
+  }
+  fsImpl << "  gl_FragData[0] = vec4(li_color, opacity);\n  //VTK::Light::Impl\n";
+
+  // A zero normal must not become NaN: VTK normalizes the interpolated point
+  // normal, the cell normal and the normal of a degenerate triangle.
+  if (direct)
+  {
+    vtkShaderProgram::Substitute(fs,
+      "vec3 normalVCVSOutput = normalize(normalVCVSOutput);",
+      "vec3 normalVCVSOutput = SafeNormalize(normalVCVSOutput);",
+      false);
+    vtkShaderProgram::Substitute(fs,
+      "normalVCVSOutput = normalize(normalMatrix * normalVCVSOutput);",
+      "normalVCVSOutput = SafeNormalize(normalMatrix * normalVCVSOutput);",
+      false);
+    vtkShaderProgram::Substitute(fs,
+      "vec3 normalVCVSOutput = normalize(cross(fdx,fdy));",
+      "vec3 normalVCVSOutput = SafeNormalize(cross(fdx,fdy));",
+      false);
+  }
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", fsDec.str() + "//VTK::Light::Dec", false);
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", fsImpl.str(), false);
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+void PhongShaderGenerator::SetUniforms(vtkShaderProgram* program, const PhongSignature& s) const
+{
+  if (!s.Lit)
+  {
+    return;
+  }
+  SetVec3(program, "li_ambient", this->Material.ka * this->AmbientLight);
+  SetVec3(program, "li_ambientLight", this->AmbientLight);
+  if (!HasDirectLights(s))
+  {
+    return;
+  }
+  SetVec3(program, "li_kd", this->Material.kd);
+  SetVec3(program, "li_ks", this->Material.ks);
+  program->SetUniformf("li_shininess", static_cast<float>(this->Material.shininess));
+  program->SetUniformi("li_cameraParallel", this->Parallel ? 1 : 0);
+  if (!s.Specialize)
+  {
+    Arrays all;
+    for (const li::Light<double>& light : this->Lights)
+    {
+      all.Add(light);
+    }
+    program->SetUniformi("li_lightCount", all.Count());
+    all.Set(program, "li_light", true);
+    return;
+  }
+  Arrays distant, point, spot;
+  for (const li::Light<double>& light : this->Lights)
+  {
+    (light.type == li::LightType::Distant    ? distant
+        : light.type == li::LightType::Point ? point
+                                             : spot)
+      .Add(light);
+  }
+  distant.Set(program, "li_distant", false);
+  point.Set(program, "li_point", false);
+  spot.Set(program, "li_spot", false);
+}
+
+} // namespace vtk
+} // namespace li
+
+namespace li
+{
+namespace vtk
+{
+
+bool IsLitByVtk(vtkActor* actor,
+  bool trianglesOrStrips,
+  bool havePointNormals,
+  bool drawingTubesOrSpheres)
+{
+  vtkProperty* property = actor->GetProperty();
+  if (!property->GetLighting() || property->GetInterpolation() == VTK_PBR)
+  {
+    return false;
+  }
+  vtkInformation* info = actor->GetPropertyKeys();
+  if (info &&
+    (info->Has(vtkLightingMapPass::RENDER_NORMALS()) ||
+      info->Has(vtkLightingMapPass::RENDER_LUMINANCE())))
+  {
+    return false;
+  }
+  bool need = false;
+  if (property->GetRepresentation() == VTK_POINTS)
+  {
+    need = property->GetInterpolation() != VTK_FLAT && havePointNormals;
+  }
+  else
+  {
+    need = trianglesOrStrips || (property->GetInterpolation() != VTK_FLAT && havePointNormals);
+  }
+  return need || drawingTubesOrSpheres;
+}
+
+PhongMapperCore::PhongMapperCore()
+  : Settings(std::make_shared<PhongSettings>())
+  , Statistics(std::make_shared<PhongStatistics>())
+{
+}
+
+bool PhongMapperCore::NeedRebuild(const void* primitive,
+  vtkRenderer* renderer,
+  vtkActor* actor,
+  const PhongPrimitiveState& state,
+  std::string& errorOut)
+{
+  std::string error;
+  const PhongSignature now = this->Generator.UpdateScene(renderer,
+    actor,
+    *this->Settings,
+    state.Lit,
+    state.HaveNormals,
+    state.PerVertexPossible,
+    state.VtkColors,
+    error);
+  errorOut.clear();
+  if (error != this->Statistics->LastError)
+  {
+    this->Statistics->LastError = error;
+    errorOut = error;
+  }
+  this->Current[primitive] = now;
+  const auto built = this->Built.find(primitive);
+  return built == this->Built.end() || built->second != now;
+}
+
+bool PhongMapperCore::ReplaceShaderLight(const void* primitive,
+  std::map<vtkShader::Type, vtkShader*>& shaders)
+{
+  const PhongSignature& s = this->Current[primitive];
+  if (!s.Lit)
+  {
+    return false;
+  }
+  PhongShaderGenerator::ReplaceShaderLight(shaders, s);
+  return true;
+}
+
+void PhongMapperCore::ShadersBuilt(const void* primitive,
+  std::map<vtkShader::Type, vtkShader*>& shaders)
+{
+  const PhongSignature& s = this->Current[primitive];
+  this->Built[primitive] = s;
+  ++this->Statistics->RebuildCount;
+  this->Statistics->LastFragmentSource = shaders[vtkShader::Fragment]->GetSource();
+  this->Statistics->LastVertexSource = shaders[vtkShader::Vertex]->GetSource();
+  this->Statistics->LastSignature = s.ToString();
+}
+
+bool PhongMapperCore::SetUniforms(const void* primitive, vtkShaderProgram* program)
+{
+  const PhongSignature& s = this->Current[primitive];
+  if (!s.Lit)
+  {
+    return false;
+  }
+  this->Generator.SetUniforms(program, s);
+  return true;
+}
+
+} // namespace vtk
+} // namespace li

@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file PhongShaderGenerator.h
+ * @brief The shader-generation unit shared by vtkPhongMapper and the helper of
+ * vtkCompositePhongMapper: the scene of one frame in view coordinates, its
+ * signature, the GLSL generated for that signature, and the uniforms.
+ *
+ * Per frame the mapper calls UpdateScene (lights and material through
+ * li::vtk::ConvertLights / ConvertMaterial, the one mapping from VTK to the
+ * model, then into view coordinates) and compares the returned signature
+ * with the one its shader was built for: only a different signature rebuilds
+ * the shader. Values (colours, intensities, positions, directions,
+ * attenuation coefficients, cone angles, exponents, shininess, global
+ * ambient) only change uniforms.
+ *
+ * Generated code, specialization on (the default):
+ * - lighting off (or VTK's own passes): VTK's code, untouched;
+ * - lit, no direct light: `gl_FragData[0] = ambient` (ka (G + sum La), folded on the CPU);
+ * - per present light type (distant, point, spot) one loop over a uniform
+ *   array of exactly that many lights; no function, uniform or call for an
+ *   absent type; switched-off lights and ambient-only lights are absent;
+ * - the Attenuation function and its uniforms only when some point or spot
+ *   light has attenuation other than (1, 0, 0);
+ * - specular code (PhongSpecular or BlinnPhongSpecular) only when ks != 0 and
+ *   some light has Ls != 0;
+ * - Saturate only when clamping is on.
+ * Specialization off: one all-features loop over up to MaximumNumberOfLights
+ * lights of any type (attenuation, cone and specular always evaluated).
+ */
+#ifndef LI_VTK_PHONG_SHADER_GENERATOR_H
+#define LI_VTK_PHONG_SHADER_GENERATOR_H
+
+#include "li/PhongShading.h"
+
+#include "vtkShader.h" // for vtkShader::Type
+
+#include <glm/vec3.hpp>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkActor;
+class vtkRenderer;
+class vtkShaderProgram;
+
+namespace li
+{
+namespace vtk
+{
+
+/// The public settings of the Phong mappers (see vtkPhongMapper for each).
+struct PhongSettings
+{
+  double Shininess = -1.0; ///< < 0: vtkProperty::SpecularPower
+  li::SpecularModel Specular = li::SpecularModel::Phong;
+  bool PerVertex = false;
+  bool Clamp = true;
+  bool UseGlobalAmbient = false;             ///< false: vtkRenderer::Ambient
+  glm::dvec3 GlobalAmbient{ 0.0, 0.0, 0.0 }; ///< used when UseGlobalAmbient
+  bool Specialize = true;
+};
+
+/// What decides the generated code. Two scenes with equal signatures share
+/// one shader; values that are not part of it are uniforms.
+struct PhongSignature
+{
+  bool Lit = false;        ///< our lighting replaces VTK's
+  bool Specialize = true;  ///< false: the all-features shader
+  bool PerVertex = false;  ///< Gouraud: sums in the vertex shader
+  bool VtkColors = false;  ///< ka, kd from VTK's per-fragment colours (scalars, blocks)
+  bool HaveNormals = true; ///< VTK provides normalVCVSOutput and vertexVC
+  int Distant = 0;
+  int Point = 0;
+  int Spot = 0;
+  bool Attenuation = false; ///< some positional light has attenuation != (1, 0, 0)
+  bool Specular = false;    ///< ks != 0 and some Ls != 0
+  li::SpecularModel Model = li::SpecularModel::Phong;
+  bool Clamp = true;
+
+  bool operator==(const PhongSignature& o) const;
+  bool operator!=(const PhongSignature& o) const { return !(*this == o); }
+  /// e.g. "lit distant=2 point=0 spot=1 attenuation specular=phong clamp".
+  std::string ToString() const;
+};
+
+class PhongShaderGenerator
+{
+public:
+  /// Lights beyond this count are ignored (with a warning).
+  static constexpr int MaximumNumberOfLights = 64;
+
+  /**
+   * Converts the renderer's lights and the actor's material for this frame
+   * and returns the signature of the scene. `lit` says whether VTK would
+   * light this primitive at all; `haveNormals` whether its shader has a
+   * normal and a view-space position (VTK's light complexity > 0);
+   * `perVertexPossible` whether a Gouraud vertex shader can be generated
+   * (point normals, no geometry shader). Errors (invalid lights or
+   * material) are returned in `error`, and the scene then has no direct
+   * light (and a black material for a material error).
+   */
+  PhongSignature UpdateScene(vtkRenderer* renderer,
+    vtkActor* actor,
+    const PhongSettings& settings,
+    bool lit,
+    bool haveNormals,
+    bool perVertexPossible,
+    bool vtkColors,
+    std::string& error);
+
+  /// Replaces //VTK::Light::Dec and //VTK::Light::Impl (and the fragment
+  /// normal's normalize) for `signature`. Requires signature.Lit.
+  static void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*>& shaders,
+    const PhongSignature& signature);
+
+  /// Sets the uniforms of the current scene (UpdateScene) on `program`.
+  void SetUniforms(vtkShaderProgram* program, const PhongSignature& signature) const;
+
+  /// The light and material declarations (uniforms) for `signature`.
+  static std::string UniformDeclarations(const PhongSignature& signature, bool vertexStage);
+
+private:
+  std::vector<li::Light<double>> Lights; ///< view coordinates, no ambient-only lights
+  li::Material<double> Material;
+  glm::dvec3 AmbientLight{ 0.0 }; ///< G + sum La
+  bool Parallel = false;
+};
+
+/// What the mapper knows about the primitive being drawn (see LitState).
+struct PhongPrimitiveState
+{
+  bool Lit = false;               ///< VTK would light it and no VTK pass overrides lighting
+  bool HaveNormals = false;       ///< VTK's light complexity > 0 (normal, vertexVC in the shader)
+  bool PerVertexPossible = false; ///< point normals and no geometry shader
+  bool VtkColors = false;         ///< colours come per fragment from VTK (scalars, blocks)
+};
+
+/**
+ * VTK's rule for "is this primitive lit" (vtkOpenGLPolyDataMapper::
+ * GetNeedToRebuildShaders): surfaces always, points and lines only with point
+ * normals and non-flat interpolation, spheres and tubes always; never with
+ * vtkProperty::Lighting off, with PBR interpolation or under
+ * vtkLightingMapPass (those keep VTK's code).
+ */
+bool IsLitByVtk(vtkActor* actor,
+  bool trianglesOrStrips,
+  bool havePointNormals,
+  bool drawingTubesOrSpheres);
+
+/// Rebuild count and last sources, shared by all helpers of a composite mapper.
+struct PhongStatistics
+{
+  int RebuildCount = 0;
+  std::string LastFragmentSource;
+  std::string LastVertexSource;
+  std::string LastSignature;
+  std::string LastError;
+};
+
+/**
+ * The state and the override bodies common to vtkPhongMapper and the
+ * composite helper: the settings (shared with the composite parent), the
+ * generator, and the signature each primitive's shader was built for.
+ */
+class PhongMapperCore
+{
+public:
+  PhongMapperCore();
+
+  std::shared_ptr<PhongSettings> Settings;
+  std::shared_ptr<PhongStatistics> Statistics;
+
+  /// GetNeedToRebuildShaders: converts the scene, true when the signature
+  /// differs from the one `primitive`'s shader was built for. Reports new
+  /// errors through `errorOut` (empty when none or unchanged).
+  bool NeedRebuild(const void* primitive,
+    vtkRenderer* renderer,
+    vtkActor* actor,
+    const PhongPrimitiveState& state,
+    std::string& errorOut);
+
+  /// ReplaceShaderLight: true when this class replaced the lighting code
+  /// (false: let VTK do it).
+  bool ReplaceShaderLight(const void* primitive, std::map<vtkShader::Type, vtkShader*>& shaders);
+
+  /// After ReplaceShaderValues: counts the rebuild, keeps the sources.
+  void ShadersBuilt(const void* primitive, std::map<vtkShader::Type, vtkShader*>& shaders);
+
+  /// SetLightingShaderParameters: true when this class set the uniforms.
+  bool SetUniforms(const void* primitive, vtkShaderProgram* program);
+
+private:
+  PhongShaderGenerator Generator;
+  std::map<const void*, PhongSignature> Current; ///< this frame's signature per primitive
+  std::map<const void*, PhongSignature> Built;   ///< the signature of the built shader
+};
+
+} // namespace vtk
+} // namespace li
+
+#endif

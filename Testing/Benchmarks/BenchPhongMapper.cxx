@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--quick]: frame times of
+// VTK's default mapper, vtkPhongMapper and vtkPhongMapper with
+// specialization off on a 1M-triangle sphere at 1024x1024 for 1 distant, 4,
+// 16 and 64 mixed lights; then per-vertex against per-fragment shading, time
+// and error against the CPU twin, at several tessellations. Not a test: run
+// it under xvfb-run on an otherwise idle machine (llvmpipe renders on the
+// CPU). Writes PREFIX.md and PREFIX.csv when --out is given.
+#include "PhongAccuracy.h"
+#include "RenderCapture.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPhongMapper.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using li::testing::accuracy::AccuracyScene;
+
+/// `count` lights: one distant light for count 1, else a fixed mix of
+/// distant, point (attenuated) and spot lights around the sphere.
+std::vector<vtkSmartPointer<vtkLight>> Lights(int count)
+{
+  std::vector<vtkSmartPointer<vtkLight>> lights;
+  for (int i = 0; i < count; ++i)
+  {
+    auto light = vtkSmartPointer<vtkLight>::New();
+    light->SetLightTypeToSceneLight();
+    const double a = 2.399963 * i; // golden angle: spread around the sphere
+    const double z = 1.0 - (i + 0.5) / count;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    light->SetPosition(3 * r * std::cos(a), 3 * r * std::sin(a), 3 * z + 1);
+    light->SetFocalPoint(0, 0, 0);
+    const double c = 1.0 / count;
+    light->SetDiffuseColor(c * (0.5 + 0.5 * std::cos(a)), c, c * (0.5 + 0.5 * std::sin(a)));
+    light->SetSpecularColor(c, c, c);
+    light->SetAmbientColor(0, 0, 0);
+    const int kind = count == 1 ? 0 : i % 3;
+    light->SetPositional(kind != 0);
+    light->SetConeAngle(kind == 2 ? 30 : 90);
+    light->SetExponent(2);
+    light->SetAttenuationValues(1, 0.05, 0.01);
+    lights.push_back(light);
+  }
+  return lights;
+}
+
+enum class Mapper
+{
+  Vtk,
+  Phong,
+  PhongAllFeatures
+};
+
+const char* Name(Mapper m)
+{
+  return m == Mapper::Vtk ? "VTK default"
+    : m == Mapper::Phong  ? "vtkPhongMapper"
+                          : "vtkPhongMapper specialization off";
+}
+
+/// One mapper's pipeline on its own 1024x1024 window.
+struct Rig
+{
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkRenderer> renderer;
+  vtkSmartPointer<vtkPolyDataMapper> mapper;
+  vtkSmartPointer<vtkRenderWindow> window;
+  std::vector<double> times;
+
+  Rig(vtkPolyData* mesh, Mapper kind, int lightCount)
+  {
+    if (kind == Mapper::Vtk)
+    {
+      this->mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    }
+    else
+    {
+      auto phong = vtkSmartPointer<vtkPhongMapper>::New();
+      phong->SetSpecialization(kind == Mapper::Phong);
+      this->mapper = phong;
+    }
+    this->mapper->SetInputData(mesh);
+    this->actor->SetMapper(this->mapper);
+    vtkProperty* p = this->actor->GetProperty();
+    p->SetColor(1.0, 0.7, 0.4);
+    p->SetAmbient(0.1);
+    p->SetDiffuse(0.7);
+    p->SetSpecular(0.4);
+    p->SetSpecularPower(30);
+    this->renderer->AddActor(this->actor);
+    this->renderer->AutomaticLightCreationOff();
+    for (const auto& light : Lights(lightCount))
+    {
+      this->renderer->AddLight(light);
+    }
+    vtkCamera* camera = this->renderer->GetActiveCamera();
+    camera->SetPosition(0, 0, 3.2);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewAngle(40);
+    this->renderer->ResetCameraClippingRange();
+    this->window = li::testing::MakeOffscreenWindow(1024, 1024);
+    this->window->AddRenderer(this->renderer);
+    for (int i = 0; i < 2; ++i) // shader compile, buffer upload
+    {
+      this->window->Render();
+      this->window->WaitForCompletion();
+    }
+  }
+
+  void Frame()
+  {
+    this->renderer->GetActiveCamera()->Azimuth(0.5); // a new view each frame
+    const auto start = std::chrono::steady_clock::now();
+    this->window->Render();
+    this->window->WaitForCompletion();
+    this->times.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+
+  double Median()
+  {
+    std::sort(this->times.begin(), this->times.end());
+    return this->times[this->times.size() / 2];
+  }
+};
+
+/// Median frame times of the three mappers, their frames interleaved
+/// (A B C A B C ...) so that a busy machine slows all three alike.
+std::vector<double> MedianFrameMs(vtkPolyData* mesh, int lightCount, int frames)
+{
+  std::vector<std::unique_ptr<Rig>> rigs;
+  for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures })
+  {
+    rigs.push_back(std::make_unique<Rig>(mesh, m, lightCount));
+  }
+  for (int i = 0; i < frames; ++i)
+  {
+    for (auto& rig : rigs)
+    {
+      rig->Frame();
+    }
+  }
+  std::vector<double> medians;
+  for (auto& rig : rigs)
+  {
+    if (auto* phong = vtkPhongMapper::SafeDownCast(rig->mapper))
+    {
+      std::cerr << "  shader builds: " << phong->GetShaderRebuildCount() << " ("
+                << phong->GetShaderSignature() << ")\n";
+    }
+    medians.push_back(rig->Median());
+  }
+  return medians;
+}
+
+/// The 1-minute load average (/proc/loadavg), or -1.
+double LoadAverage()
+{
+  std::ifstream in("/proc/loadavg");
+  double load = -1;
+  in >> load;
+  return load;
+}
+
+std::string Fixed(double v, int digits)
+{
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::string out;
+  int frames = 15;
+  bool quick = false;
+  int theta = 1002; // the frame-time mesh: theta x theta/2 (1002: 998k triangles)
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--out" && i + 1 < argc)
+    {
+      out = argv[++i];
+    }
+    else if (arg == "--frames" && i + 1 < argc)
+    {
+      frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--theta" && i + 1 < argc)
+    {
+      theta = std::max(8, std::atoi(argv[++i]));
+    }
+    else if (arg == "--quick")
+    {
+      quick = true;
+    }
+    else if (arg == "--dump-shader")
+    {
+      // The generated fragment shader of 1 distant, 1 point, 1 spot light.
+      AccuracyScene s = AccuracyScene::Mixed();
+      s.lights = { s.lights[0], s.lights[2], s.lights[4] };
+      s.size = 64;
+      std::cout << li::testing::accuracy::FragmentSource(s) << "\n";
+      return 0;
+    }
+    else
+    {
+      std::cerr << "usage: BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--quick] "
+                   "[--dump-shader]\n";
+      return 2;
+    }
+  }
+
+  const double loadBefore = LoadAverage();
+  std::ostringstream md;
+  std::ostringstream csv;
+  csv << "table,mapper,lights,theta,phi,triangles,interpolation,ms,mean_error_255,max_error_255\n";
+
+  // 1. Frame times on a 1M-triangle sphere at 1024x1024.
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(theta);
+  source->SetPhiResolution(theta / 2); // 1002: 2 * 1002 * 499 = 1M triangles
+  source->Update();
+  vtkPolyData* mesh = source->GetOutput();
+  const vtkIdType triangles = mesh->GetNumberOfPolys();
+  md
+    << "## Frame time, " << triangles << " triangles at 1024x1024 (median of " << frames
+    << " interleaved frames, ms)\n\n| lights | VTK default | vtkPhongMapper | specialization off | "
+       "all-features / specialized |\n|---|---|---|---|---|\n";
+  const std::vector<int> lightCounts =
+    quick ? std::vector<int>{ 1, 16 } : std::vector<int>{ 1, 4, 16, 64 };
+  for (int count : lightCounts)
+  {
+    const std::vector<double> ms = MedianFrameMs(mesh, count, frames);
+    for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures })
+    {
+      const double t = ms[static_cast<std::size_t>(m)];
+      csv << "frame," << Name(m) << "," << count << "," << theta << "," << theta / 2 << ","
+          << triangles << ",per-fragment," << Fixed(t, 2) << ",,\n";
+      std::cerr << count << " lights, " << Name(m) << ": " << t << " ms\n";
+    }
+    md << "| " << (count == 1 ? "1 distant" : std::to_string(count) + " mixed") << " | "
+       << Fixed(ms[0], 1) << " | " << Fixed(ms[1], 1) << " | " << Fixed(ms[2], 1) << " | "
+       << Fixed(ms[2] / ms[1], 2) << "x |\n";
+  }
+
+  // 2. Per vertex against per fragment on the analytic sphere, mixed lights.
+  md << "\n## Per-vertex vs per-fragment, mixed scene (8 lights), 512x512, error against the "
+        "CPU twin on pixels >= 2 px inside the silhouette\n\n| tessellation | triangles | "
+        "per-vertex ms | per-vertex mean/max error (1/255) | per-fragment ms | per-fragment "
+        "mean/max error (1/255) |\n|---|---|---|---|---|---|\n";
+  const std::vector<int> thetas =
+    quick ? std::vector<int>{ 16, 64, 256 } : std::vector<int>{ 16, 32, 64, 128, 256, 512, 1024 };
+  for (int theta : thetas)
+  {
+    std::string cells[2];
+    double ms[2];
+    for (int perVertex = 1; perVertex >= 0; --perVertex)
+    {
+      AccuracyScene s = AccuracyScene::Mixed();
+      s.theta = theta;
+      s.phi = theta / 2;
+      s.size = 512;
+      s.perVertex = perVertex != 0;
+      const li::testing::accuracy::Errors e = li::testing::accuracy::Measure(s, frames);
+      const double mean = std::max(e.mean[0], std::max(e.mean[1], e.mean[2])) * 255;
+      const double max = std::max(e.max[0], std::max(e.max[1], e.max[2])) * 255;
+      ms[perVertex] = e.milliseconds;
+      cells[perVertex] = Fixed(mean, 2) + " / " + Fixed(max, 2);
+      csv << "tessellation,vtkPhongMapper,8," << theta << "," << theta / 2 << ","
+          << 2 * theta * (theta / 2 - 1) << "," << (perVertex ? "per-vertex" : "per-fragment")
+          << "," << Fixed(e.milliseconds, 2) << "," << Fixed(mean, 3) << "," << Fixed(max, 3)
+          << "\n";
+      std::cerr << theta << (perVertex ? " per-vertex: " : " per-fragment: ") << e.ToString()
+                << "\n";
+    }
+    md << "| " << theta << "x" << theta / 2 << " | " << 2 * theta * (theta / 2 - 1) << " | "
+       << Fixed(ms[1], 2) << " | " << cells[1] << " | " << Fixed(ms[0], 2) << " | " << cells[0]
+       << " |\n";
+  }
+  md << "\nCommand: `xvfb-run -a build/Testing/Benchmarks/BenchPhongMapper --frames " << frames
+     << (quick ? " --quick" : "") << (theta != 1002 ? " --theta " + std::to_string(theta) : "")
+     << "`. llvmpipe (Mesa, CPU rendering) under Xvfb, 2 cores; "
+     << "1-minute load average " << Fixed(loadBefore, 2) << " before, " << Fixed(LoadAverage(), 2)
+     << " after (other jobs share the machine: the three mappers' frames are interleaved so that "
+        "load slows them alike). Debian's VTK is built with -O0, which affects the CPU side of a "
+        "frame, not the shaders. Max errors at coarse tessellations come from geometry, not "
+        "shading: the polygon's silhouette and depth differ from the exact sphere's (pixels near "
+        "the silhouette, spot cone edges).\n";
+  std::cout << md.str();
+  if (!out.empty())
+  {
+    std::ofstream(out + ".md") << md.str();
+    std::ofstream(out + ".csv") << csv.str();
+  }
+  return 0;
+}

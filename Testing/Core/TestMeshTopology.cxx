@@ -1,0 +1,555 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// li::PolygonTopology, OrientConsistently, AutoOrient and SplitSharpEdges on
+// small meshes whose answers are known by construction.
+#include "li/MeshTopology.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <map>
+#include <random>
+#include <set>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace
+{
+using Ids = std::vector<std::int64_t>;
+
+/// A polygon mesh owning its arrays.
+struct Mesh
+{
+  std::vector<glm::dvec3> points;
+  Ids offsets{ 0 };
+  Ids connectivity;
+
+  void Add(std::initializer_list<std::int64_t> cell)
+  {
+    this->connectivity.insert(this->connectivity.end(), cell.begin(), cell.end());
+    this->offsets.push_back(static_cast<std::int64_t>(this->connectivity.size()));
+  }
+  li::PolygonCells Cells() const { return { this->offsets, this->connectivity }; }
+  li::PolygonCells CellsWith(const Ids& connectivity) const
+  {
+    return { this->offsets, connectivity };
+  }
+  std::size_t Size() const { return this->offsets.size() - 1; }
+};
+
+/// Octahedron with outward (counter-clockwise seen from outside) faces.
+Mesh Octahedron(const glm::dvec3& center = glm::dvec3(0.0), double radius = 1.0)
+{
+  Mesh m;
+  const glm::dvec3 dirs[6] = {
+    { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 }
+  };
+  for (const auto& d : dirs)
+  {
+    m.points.push_back(center + radius * d);
+  }
+  // +x=0 -x=1 +y=2 -y=3 +z=4 -z=5
+  m.Add({ 0, 2, 4 });
+  m.Add({ 2, 1, 4 });
+  m.Add({ 1, 3, 4 });
+  m.Add({ 3, 0, 4 });
+  m.Add({ 2, 0, 5 });
+  m.Add({ 1, 2, 5 });
+  m.Add({ 3, 1, 5 });
+  m.Add({ 0, 3, 5 });
+  return m;
+}
+
+/// Axis-aligned unit cube of six outward quads, as vtkCubeSource numbers it.
+Mesh Cube()
+{
+  Mesh m;
+  for (int i = 0; i < 8; ++i)
+  {
+    m.points.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  }
+  m.Add({ 0, 4, 6, 2 }); // -x
+  m.Add({ 1, 3, 7, 5 }); // +x
+  m.Add({ 0, 1, 5, 4 }); // -y
+  m.Add({ 2, 6, 7, 3 }); // +y
+  m.Add({ 0, 2, 3, 1 }); // -z
+  m.Add({ 4, 5, 7, 6 }); // +z
+  return m;
+}
+
+/// Unit normals of each cell by Newell's method (zero for a degenerate cell).
+std::vector<glm::dvec3> Normals(const Mesh& m, const Ids& connectivity)
+{
+  std::vector<glm::dvec3> normals;
+  for (std::size_t c = 0; c < m.Size(); ++c)
+  {
+    glm::dvec3 n(0.0);
+    const std::int64_t b = m.offsets[c];
+    const std::int64_t e = m.offsets[c + 1];
+    for (std::int64_t k = b; k < e; ++k)
+    {
+      const glm::dvec3& p = m.points[connectivity[k]];
+      const glm::dvec3& q = m.points[connectivity[k + 1 < e ? k + 1 : b]];
+      n += glm::cross(p, q);
+    }
+    const double l = glm::length(n);
+    normals.push_back(l > 0 ? n / l : glm::dvec3(0.0));
+  }
+  return normals;
+}
+
+/// 6 x signed volume of a closed mesh (positive when outward).
+double SignedVolume(const Mesh& m, const Ids& connectivity)
+{
+  double v = 0.0;
+  for (std::size_t c = 0; c < m.Size(); ++c)
+  {
+    const std::int64_t b = m.offsets[c];
+    for (std::int64_t k = b + 1; k + 1 < m.offsets[c + 1]; ++k)
+    {
+      v += glm::dot(m.points[connectivity[b]],
+        glm::cross(m.points[connectivity[k]], m.points[connectivity[k + 1]]));
+    }
+  }
+  return v;
+}
+
+/// Every directed edge of a consistently oriented closed manifold appears
+/// once and its reverse once: returns the number of directed edges without
+/// their reverse or appearing twice.
+int InconsistentEdges(const Mesh& m, const Ids& connectivity)
+{
+  std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
+  for (std::size_t c = 0; c < m.Size(); ++c)
+  {
+    const std::int64_t b = m.offsets[c];
+    const std::int64_t e = m.offsets[c + 1];
+    for (std::int64_t k = b; k < e; ++k)
+    {
+      ++directed[{ connectivity[k], connectivity[k + 1 < e ? k + 1 : b] }];
+    }
+  }
+  int bad = 0;
+  for (const auto& [edge, count] : directed)
+  {
+    const auto reverse = directed.find({ edge.second, edge.first });
+    if (count != 1 || reverse == directed.end() || reverse->second != 1)
+    {
+      ++bad;
+    }
+  }
+  return bad;
+}
+
+std::vector<std::uint8_t> RandomFlags(std::size_t n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution coin(0.5);
+  std::vector<std::uint8_t> flags(n);
+  for (auto& f : flags)
+  {
+    f = coin(rng) ? 1 : 0;
+  }
+  return flags;
+}
+} // namespace
+
+TEST(MeshTopology, PointCellsAreAscendingAndUnique)
+{
+  Mesh m;
+  m.points.resize(4);
+  m.Add({ 0, 1, 2 });
+  m.Add({ 2, 1, 3 });
+  m.Add({ 3, 3, 0 }); // repeats point 3
+  m.Add({ 0, 7, 1 }); // 7 is out of range
+  const li::PolygonTopology topology(4, m.Cells());
+  EXPECT_EQ(topology.NumberOfCells(), 4u);
+  const auto cellsOf = [&](std::size_t p)
+  {
+    const auto s = topology.PointCells(p);
+    return Ids(s.begin(), s.end());
+  };
+  EXPECT_EQ(cellsOf(0), (Ids{ 0, 2, 3 }));
+  EXPECT_EQ(cellsOf(1), (Ids{ 0, 1, 3 }));
+  EXPECT_EQ(cellsOf(2), (Ids{ 0, 1 }));
+  EXPECT_EQ(cellsOf(3), (Ids{ 1, 2 }));
+}
+
+TEST(MeshTopology, EdgeNeighborsAndDirections)
+{
+  Mesh m;
+  m.points.resize(5);
+  m.Add({ 0, 1, 2 });
+  m.Add({ 2, 1, 3 });
+  m.Add({ 1, 2, 4 }); // third cell on edge {1, 2}
+  const li::PolygonTopology topology(5, m.Cells());
+  Ids neighbors;
+  topology.EdgeNeighbors(0, 1, 2, neighbors);
+  EXPECT_EQ(neighbors, (Ids{ 1, 2 }));
+  topology.EdgeNeighbors(0, 2, 0, neighbors);
+  EXPECT_TRUE(neighbors.empty());
+  topology.EdgeNeighbors(1, 0, 3, neighbors); // not an edge of anything
+  EXPECT_TRUE(neighbors.empty());
+  EXPECT_EQ(li::EdgeDirection(topology.CellPoints(0), 1, 2), 1);
+  EXPECT_EQ(li::EdgeDirection(topology.CellPoints(1), 1, 2), -1);
+  EXPECT_EQ(li::EdgeDirection(topology.CellPoints(0), 2, 0), 1); // the closing edge
+  EXPECT_EQ(li::EdgeDirection(topology.CellPoints(0), 1, 3), 0);
+}
+
+TEST(MeshTopology, CountsBoundaryManifoldAndNonManifoldEdges)
+{
+  {
+    const Mesh m = Octahedron();
+    const li::EdgeStatistics s = li::PolygonTopology(6, m.Cells()).CountEdges();
+    EXPECT_EQ(s.boundary, 0u);
+    EXPECT_EQ(s.manifold, 12u);
+    EXPECT_EQ(s.nonManifold, 0u);
+  }
+  {
+    Mesh m;
+    m.points.resize(5);
+    m.Add({ 0, 1, 2 });
+    m.Add({ 2, 1, 3 });
+    m.Add({ 1, 2, 4 });
+    const li::EdgeStatistics s = li::PolygonTopology(5, m.Cells()).CountEdges();
+    EXPECT_EQ(s.boundary, 6u);
+    EXPECT_EQ(s.manifold, 0u);
+    EXPECT_EQ(s.nonManifold, 1u);
+  }
+  {
+    Mesh m;
+    m.points.resize(3);
+    m.Add({ 0, 1, 1, 2 }); // the zero-length edge 1-1 is no edge
+    const li::EdgeStatistics s = li::PolygonTopology(3, m.Cells()).CountEdges();
+    EXPECT_EQ(s.boundary, 3u);
+  }
+}
+
+TEST(MeshTopology, OrientConsistentlyRepairsRandomFlipsOnAClosedMesh)
+{
+  // A cube of 12 triangles and an octahedron in one mesh: two pieces.
+  Mesh m = Cube();
+  {
+    Mesh t;
+    t.points = m.points;
+    for (std::size_t c = 0; c < m.Size(); ++c)
+    {
+      const std::int64_t* q = &m.connectivity[m.offsets[c]];
+      t.Add({ q[0], q[1], q[2] });
+      t.Add({ q[0], q[2], q[3] });
+    }
+    const Mesh o = Octahedron(glm::dvec3(5, 0, 0));
+    const auto shift = static_cast<std::int64_t>(t.points.size());
+    t.points.insert(t.points.end(), o.points.begin(), o.points.end());
+    for (std::size_t c = 0; c < o.Size(); ++c)
+    {
+      const std::int64_t* q = &o.connectivity[o.offsets[c]];
+      t.Add({ q[0] + shift, q[1] + shift, q[2] + shift });
+    }
+    m = t;
+  }
+  ASSERT_EQ(InconsistentEdges(m, m.connectivity), 0);
+  for (unsigned seed = 1; seed <= 20; ++seed)
+  {
+    std::vector<std::uint8_t> flips = RandomFlags(m.Size(), seed);
+    const Ids scrambled = li::ReverseCells(m.Cells(), flips);
+    const Mesh input{ m.points, m.offsets, scrambled };
+    const li::PolygonTopology topology(m.points.size(), input.Cells());
+    std::vector<std::uint8_t> reversed(m.Size());
+    std::vector<std::int64_t> component(m.Size());
+    const li::OrientationStatistics s = li::OrientConsistently(topology, true, reversed, component);
+    const Ids repaired = li::ReverseCells(input.Cells(), reversed);
+    EXPECT_EQ(InconsistentEdges(m, repaired), 0) << "seed " << seed;
+    EXPECT_EQ(s.components, 2u) << "seed " << seed;
+    // Each piece keeps the orientation of its lowest-id cell (0 and 12).
+    EXPECT_EQ(reversed[0], 0);
+    EXPECT_EQ(reversed[12], 0);
+    for (std::size_t c = 0; c < m.Size(); ++c)
+    {
+      const std::size_t seedCell = c < 12 ? 0 : 12;
+      EXPECT_EQ(reversed[c], flips[c] ^ flips[seedCell]) << "seed " << seed << " cell " << c;
+      EXPECT_EQ(component[c], c < 12 ? 0 : 1);
+    }
+    std::size_t count = 0;
+    for (const auto r : reversed)
+    {
+      count += r;
+    }
+    EXPECT_EQ(s.reversedCells, count);
+  }
+}
+
+TEST(MeshTopology, NonManifoldTraversalDecidesWhetherFinsAreOriented)
+{
+  // Three triangles on the edge {0, 1}; the second runs it the same way as
+  // the first (inconsistent), the third the opposite way.
+  Mesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, 1, 0 }, { 0.5, -1, 0 }, { 0.5, 0, 1 } };
+  m.Add({ 0, 1, 2 });
+  m.Add({ 0, 1, 3 });
+  m.Add({ 1, 0, 4 });
+  const li::PolygonTopology topology(5, m.Cells());
+  std::vector<std::uint8_t> reversed(3);
+  li::OrientationStatistics s = li::OrientConsistently(topology, true, reversed);
+  EXPECT_EQ(s.components, 1u);
+  EXPECT_EQ(reversed, (std::vector<std::uint8_t>{ 0, 1, 0 }));
+  s = li::OrientConsistently(topology, false, reversed);
+  EXPECT_EQ(s.components, 3u);
+  EXPECT_EQ(s.reversedCells, 0u);
+  EXPECT_EQ(reversed, (std::vector<std::uint8_t>{ 0, 0, 0 }));
+}
+
+TEST(MeshTopology, AutoOrientTurnsClosedPiecesOutward)
+{
+  // Two octahedra, one far from the origin; all faces scrambled.
+  Mesh m = Octahedron();
+  const Mesh far = Octahedron(glm::dvec3(1e3, -2e3, 5e2), 0.25);
+  for (std::size_t c = 0; c < far.Size(); ++c)
+  {
+    const std::int64_t* q = &far.connectivity[far.offsets[c]];
+    m.Add({ q[0] + 6, q[1] + 6, q[2] + 6 });
+  }
+  m.points.insert(m.points.end(), far.points.begin(), far.points.end());
+  for (unsigned seed = 1; seed <= 20; ++seed)
+  {
+    std::vector<std::uint8_t> flips = RandomFlags(m.Size(), seed);
+    if (seed == 1)
+    {
+      std::fill(flips.begin(), flips.end(), std::uint8_t(1)); // all inside out
+    }
+    const Ids scrambled = li::ReverseCells(m.Cells(), flips);
+    const Mesh input{ m.points, m.offsets, scrambled };
+    const li::PolygonTopology topology(m.points.size(), input.Cells());
+    std::vector<std::uint8_t> reversed(m.Size());
+    const li::OrientationStatistics s =
+      li::AutoOrient<double>(input.points, topology, true, reversed);
+    EXPECT_EQ(s.components, 2u);
+    EXPECT_EQ(s.closedComponents, 2u);
+    EXPECT_EQ(s.orientedByVolume, 2u);
+    // The result is exactly the outward input: reversed == flips.
+    EXPECT_EQ(reversed, flips) << "seed " << seed;
+    EXPECT_GT(SignedVolume(m, li::ReverseCells(input.Cells(), reversed)), 0.0) << "seed " << seed;
+  }
+}
+
+TEST(MeshTopology, AutoOrientKeepsALoneOpenTriangle)
+{
+  for (const bool facingPlusX : { true, false })
+  {
+    Mesh m;
+    m.points = { { 0, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }; // normal +x
+    if (facingPlusX)
+    {
+      m.Add({ 0, 1, 2 });
+    }
+    else
+    {
+      m.Add({ 0, 2, 1 });
+    }
+    const li::PolygonTopology topology(3, m.Cells());
+    std::vector<std::uint8_t> reversed(1, 7);
+    const li::OrientationStatistics s = li::AutoOrient<double>(m.points, topology, true, reversed);
+    EXPECT_EQ(reversed[0], 0) << "facing +x: " << facingPlusX;
+    EXPECT_EQ(s.reversedCells, 0u);
+    EXPECT_EQ(s.closedComponents, 0u);
+  }
+}
+
+TEST(MeshTopology, AutoOrientKeepsTheMajorityOfAnOpenSurface)
+{
+  // A fan of three coplanar triangles around point 0; the input has one face
+  // against the other two. Whichever face is odd, the result is the
+  // orientation of the two.
+  Mesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { -1, 0, 0 }, { 0, -1, 0 } };
+  m.Add({ 0, 1, 2 });
+  m.Add({ 0, 2, 3 });
+  m.Add({ 0, 3, 4 });
+  for (std::size_t odd = 0; odd < 3; ++odd)
+  {
+    std::vector<std::uint8_t> flips(3, 0);
+    flips[odd] = 1;
+    const Ids scrambled = li::ReverseCells(m.Cells(), flips);
+    const Mesh input{ m.points, m.offsets, scrambled };
+    const li::PolygonTopology topology(5, input.Cells());
+    std::vector<std::uint8_t> reversed(3);
+    li::AutoOrient<float>(
+      std::vector<glm::vec3>(m.points.begin(), m.points.end()), topology, true, reversed);
+    EXPECT_EQ(reversed, flips) << "odd face " << odd;
+  }
+}
+
+TEST(MeshTopology, AutoOrientIgnoresNonFinitePointsForTheVolume)
+{
+  Mesh m = Octahedron();
+  m.points.push_back({ std::nan(""), 0, 0 });
+  m.Add({ 6, 0, 2 }); // a dangling cell with a NaN point: the piece is open now
+  std::vector<std::uint8_t> flips(m.Size(), 1);
+  flips.back() = 0;
+  const Ids scrambled = li::ReverseCells(m.Cells(), flips);
+  const Mesh input{ m.points, m.offsets, scrambled };
+  const li::PolygonTopology topology(m.points.size(), input.Cells());
+  std::vector<std::uint8_t> reversed(m.Size());
+  const li::OrientationStatistics s =
+    li::AutoOrient<double>(input.points, topology, true, reversed);
+  // Open (the dangling cell's edges): the majority decides, i.e. the 8
+  // octahedron faces are left inside-out and the dangling cell follows them.
+  EXPECT_EQ(s.closedComponents, 0u);
+  for (std::size_t c = 0; c + 1 < m.Size(); ++c)
+  {
+    EXPECT_EQ(reversed[c], 0) << "cell " << c;
+  }
+}
+
+TEST(MeshTopology, SplitSharpEdgesOfACube)
+{
+  const Mesh m = Cube();
+  const li::PolygonTopology topology(8, m.Cells());
+  const std::vector<glm::dvec3> normals = Normals(m, m.connectivity);
+  const li::SharpEdgeSplit split =
+    li::SplitSharpEdges<double>(topology, m.connectivity, normals, 30.0);
+  ASSERT_EQ(split.originalPoint.size(), 24u);
+  // Each output point belongs to exactly one cell, and is a copy of the input
+  // point it replaced.
+  std::set<std::int64_t> used;
+  for (std::size_t k = 0; k < split.connectivity.size(); ++k)
+  {
+    const std::int64_t id = split.connectivity[k];
+    EXPECT_TRUE(used.insert(id).second) << "point " << id << " shared after splitting";
+    EXPECT_EQ(split.originalPoint[id], m.connectivity[k]) << "at " << k;
+  }
+  for (std::int64_t p = 0; p < 8; ++p)
+  {
+    EXPECT_EQ(split.originalPoint[p], p);
+  }
+  // vtkPolyDataNormals' numbering: duplicates ordered by the point they copy.
+  for (std::size_t p = 8; p + 1 < split.originalPoint.size(); ++p)
+  {
+    EXPECT_LE(split.originalPoint[p], split.originalPoint[p + 1]);
+  }
+  // The cube's 90-degree edges are no features at 100 degrees.
+  const li::SharpEdgeSplit none =
+    li::SplitSharpEdges<double>(topology, m.connectivity, normals, 100.0);
+  EXPECT_EQ(none.originalPoint.size(), 8u);
+  EXPECT_EQ(none.connectivity, m.connectivity);
+}
+
+TEST(MeshTopology, SplitSharpEdgesSeparatesFinsAndDegenerateCells)
+{
+  // Two coplanar triangles (no feature), a third on their shared edge (a
+  // non-manifold edge: always a separation), and a zero-area triangle.
+  Mesh m;
+  m.points = {
+    { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, 1, 0 }, { 0.5, -1, 0 }, { 0.5, 0, 1 }, { 2, 0, 0 }
+  };
+  m.Add({ 0, 1, 2 });
+  m.Add({ 1, 0, 3 });
+  m.Add({ 0, 1, 4 });
+  m.Add({ 1, 5, 5 }); // degenerate, through point 1
+  const li::PolygonTopology topology(6, m.Cells());
+  const std::vector<glm::dvec3> normals = Normals(m, m.connectivity);
+  const li::SharpEdgeSplit split =
+    li::SplitSharpEdges<double>(topology, m.connectivity, normals, 179.0);
+  // Points 0 and 1 are on the fin edge: three regions each (+2 points each).
+  // The degenerate cell keeps point 1 and adds none.
+  EXPECT_EQ(split.originalPoint.size(), 6u + 2u + 2u);
+  const Ids expected = { 0, 1, 2, 8, 6, 3, 7, 9, 4, 1, 5, 5 };
+  EXPECT_EQ(split.connectivity, expected);
+  // With no fin, two coplanar triangles share their points at any angle.
+  Mesh flat;
+  flat.points = m.points;
+  flat.Add({ 0, 1, 2 });
+  flat.Add({ 1, 0, 3 });
+  const li::PolygonTopology flatTopology(6, flat.Cells());
+  const li::SharpEdgeSplit flatSplit = li::SplitSharpEdges<double>(
+    flatTopology, flat.connectivity, Normals(flat, flat.connectivity), 1.0);
+  EXPECT_EQ(flatSplit.originalPoint.size(), 6u);
+}
+
+namespace
+{
+/// The surface of the cube [0, n]^3 as 6 n^2 outward quads on an integer
+/// grid of 6 n^2 + 2 points (points shared between faces).
+Mesh SubdividedCube(int n)
+{
+  Mesh m;
+  std::map<std::tuple<int, int, int>, std::int64_t> ids;
+  const auto id = [&](int x, int y, int z)
+  {
+    const auto key = std::make_tuple(x, y, z);
+    const auto it = ids.find(key);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    m.points.emplace_back(x, y, z);
+    return ids[key] = static_cast<std::int64_t>(m.points.size() - 1);
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (const int side : { 0, n })
+    {
+      for (int u = 0; u < n; ++u)
+      {
+        for (int v = 0; v < n; ++v)
+        {
+          const auto at = [&](int a, int b)
+          {
+            int c[3];
+            c[axis] = side;
+            c[(axis + 1) % 3] = a;
+            c[(axis + 2) % 3] = b;
+            return id(c[0], c[1], c[2]);
+          };
+          // Counter-clockwise seen from outside: (u,v) (u+1,v) (u+1,v+1) (u,v+1)
+          // faces +axis; reverse it on the low side.
+          if (side == n)
+          {
+            m.Add({ at(u, v), at(u + 1, v), at(u + 1, v + 1), at(u, v + 1) });
+          }
+          else
+          {
+            m.Add({ at(u, v), at(u, v + 1), at(u + 1, v + 1), at(u + 1, v) });
+          }
+        }
+      }
+    }
+  }
+  return m;
+}
+} // namespace
+
+TEST(MeshTopology, SplitSharpEdgesCountsOnASubdividedCubeForAnyThreadCount)
+{
+  const int n = 40; // 9602 points: several point ranges per thread count
+  const Mesh m = SubdividedCube(n);
+  ASSERT_EQ(m.points.size(), static_cast<std::size_t>(6 * n * n + 2));
+  ASSERT_EQ(InconsistentEdges(m, m.connectivity), 0);
+  const li::PolygonTopology topology(m.points.size(), m.Cells());
+  const std::vector<glm::dvec3> normals = Normals(m, m.connectivity);
+  // Corners are in 3 faces (+2 points each), other edge points in 2 (+1).
+  const std::size_t expected = 6 * n * n + 2 + 8 * 2 + 12 * (n - 1);
+  const li::SharpEdgeSplit serial =
+    li::SplitSharpEdges<double>(topology, m.connectivity, normals, 30.0, 1);
+  EXPECT_EQ(serial.originalPoint.size(), expected);
+  for (const unsigned threads : { 2u, 3u, 7u, 0u })
+  {
+    const li::SharpEdgeSplit parallel =
+      li::SplitSharpEdges<double>(topology, m.connectivity, normals, 30.0, threads);
+    EXPECT_EQ(parallel.originalPoint, serial.originalPoint) << "threads " << threads;
+    EXPECT_EQ(parallel.connectivity, serial.connectivity) << "threads " << threads;
+  }
+  // After splitting, every cell's points lie on its own face plane only:
+  // no point is shared by two cells of different normals.
+  std::map<std::int64_t, glm::dvec3> normalOfPoint;
+  for (std::size_t c = 0; c < m.Size(); ++c)
+  {
+    for (std::int64_t k = m.offsets[c]; k < m.offsets[c + 1]; ++k)
+    {
+      const auto [it, inserted] = normalOfPoint.emplace(serial.connectivity[k], normals[c]);
+      EXPECT_TRUE(inserted || it->second == normals[c]) << "point " << serial.connectivity[k];
+      EXPECT_EQ(serial.originalPoint[serial.connectivity[k]], m.connectivity[k]);
+    }
+  }
+}
