@@ -17,6 +17,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_SHARED_LIBS "Build shared libraries (as VTK and ParaView plugins expect)" ON)
 option(LOCALILLUMINATION_BUILD_PLUGIN "Build the ParaView plugin (finds ParaView 5.11 and its VTK)" ON)
 option(LOCALILLUMINATION_BUILD_TESTING "Build the unit, render and ParaView tests" ON)
 option(LOCALILLUMINATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
@@ -55,6 +56,24 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LocalIllumination"
   VERSION "${PROJECT_VERSION}")
+
+# The ParaView plugin (Plugin/ParaView): XML proxies over the modules above.
+if(LOCALILLUMINATION_BUILD_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/paraview.plugin"
+    PROVIDES_PLUGINS _li_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS ${_li_plugins}
+    TARGET LocalIlluminationParaViewPlugins
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    INSTALL_EXPORT LocalIlluminationPluginTargets
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")
+  set(LOCALILLUMINATION_PLUGIN_DIR
+    "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    CACHE INTERNAL "Where the built plugin lives (for PV_PLUGIN_PATH)")
+endif()
 
 if(LOCALILLUMINATION_BUILD_TESTING OR LOCALILLUMINATION_BUILD_BENCHMARKS)
   enable_testing()

@@ -2,7 +2,8 @@
 # Each filter validates its input, fetches arrays, calls the core and wraps
 # the result; the math lives in Filters/Core.
 set(classes
-  vtkImplicitNormals)
+  vtkImplicitNormals
+  vtkPhongLobeSource)
 
 vtk_module_add_module(LocalIllumination::Filters
   CLASSES ${classes})

@@ -3,3 +3,8 @@ li_add_gtest(TestImplicitNormals
   SOURCES TestImplicitNormals.cxx
   LIBRARIES LocalIllumination::Filters VTK::FiltersSources VTK::CommonDataModel
   LABELS filters)
+
+li_add_gtest(TestPhongLobeSource
+  SOURCES TestPhongLobeSource.cxx
+  LIBRARIES LocalIllumination::Filters
+  LABELS filters)
