@@ -2,7 +2,7 @@
 # The modules are built once at the top level (for plain VTK users too) and
 # wrapped for ParaView's client-server layer here.
 set(_li_plugin_modules LocalIllumination::Filters)
-set(_li_plugin_xml LocalIlluminationFilters.xml)
+set(_li_plugin_xml LocalIlluminationFilters.xml LocalIlluminationLights.xml)
 
 paraview_add_plugin(LocalIllumination
   REQUIRED_ON_CLIENT
