@@ -57,6 +57,22 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LocalIllumination"
   VERSION "${PROJECT_VERSION}")
 
+# find_package(LocalIllumination) after install.
+include(CMakePackageConfigHelpers)
+if(LOCALILLUMINATION_BUILD_PLUGIN)
+  set(LOCALILLUMINATION_PLUGIN_SUBDIR
+    "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/LocalIllumination")
+endif()
+string(REPLACE ";" " " LOCALILLUMINATION_VTK_COMPONENTS "CommonCore;CommonDataModel;CommonExecutionModel;RenderingCore;RenderingOpenGL2")
+configure_package_config_file(CMake/LocalIlluminationConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/LocalIlluminationConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/LocalIlluminationConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/LocalIlluminationConfig.cmake"
+  "${PROJECT_BINARY_DIR}/LocalIlluminationConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")
+
 # The ParaView plugin (Plugin/ParaView): XML proxies over the modules above.
 if(LOCALILLUMINATION_BUILD_PLUGIN)
   paraview_plugin_scan(

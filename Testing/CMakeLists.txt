@@ -31,3 +31,11 @@ if(LOCALILLUMINATION_BUILD_TESTING AND CLANG_FORMAT_EXECUTABLE)
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(Format.ClangFormat PROPERTIES LABELS format)
 endif()
+
+# find_package(LocalIllumination) from an installed tree, as a VTK C++ user.
+if(LOCALILLUMINATION_BUILD_TESTING)
+  add_test(NAME Consumer.FindPackage
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/Consumer
+      -DWORK=${PROJECT_BINARY_DIR}/Testing/Consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake)
+  set_tests_properties(Consumer.FindPackage PROPERTIES LABELS consumer TIMEOUT 600)
+endif()
