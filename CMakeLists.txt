@@ -44,12 +44,19 @@ message(STATUS "LocalIllumination: VTK ${VTK_VERSION}")
 # The VTK-free core.
 add_subdirectory(Filters/Core)
 
-# The VTK modules.
+# The VTK modules: filters, the Phong mapper, and (with ParaView) the
+# representation module of the plugin.
+set(_li_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/VTK/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
+set(_li_requested_modules LocalIllumination::Filters LocalIllumination::Rendering)
+if(LOCALILLUMINATION_BUILD_PLUGIN)
+  list(APPEND _li_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/Representations/vtk.module")
+  list(APPEND _li_requested_modules LocalIllumination::Representations)
+endif()
 vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/VTK/vtk.module"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module"
-  REQUEST_MODULES LocalIllumination::Filters
-    LocalIllumination::Rendering
+  MODULE_FILES ${_li_module_files}
+  REQUEST_MODULES ${_li_requested_modules}
   PROVIDES_MODULES _li_modules
   ENABLE_TESTS OFF)
 vtk_module_build(
@@ -58,6 +65,40 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LocalIllumination"
   VERSION "${PROJECT_VERSION}")
+
+# find_package(LocalIllumination) after install.
+include(CMakePackageConfigHelpers)
+if(LOCALILLUMINATION_BUILD_PLUGIN)
+  set(LOCALILLUMINATION_PLUGIN_SUBDIR
+    "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/LocalIllumination")
+endif()
+string(REPLACE ";" " " LOCALILLUMINATION_VTK_COMPONENTS "CommonCore;CommonDataModel;CommonExecutionModel;RenderingCore;RenderingOpenGL2")
+configure_package_config_file(CMake/LocalIlluminationConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/LocalIlluminationConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/LocalIlluminationConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/LocalIlluminationConfig.cmake"
+  "${PROJECT_BINARY_DIR}/LocalIlluminationConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")
+
+# The ParaView plugin (Plugin/ParaView): XML proxies over the modules above.
+if(LOCALILLUMINATION_BUILD_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/paraview.plugin"
+    PROVIDES_PLUGINS _li_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS ${_li_plugins}
+    TARGET LocalIlluminationParaViewPlugins
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    INSTALL_EXPORT LocalIlluminationPluginTargets
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")
+  set(LOCALILLUMINATION_PLUGIN_DIR
+    "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    CACHE INTERNAL "Where the built plugin lives (for PV_PLUGIN_PATH)")
+endif()
 
 if(LOCALILLUMINATION_BUILD_TESTING OR LOCALILLUMINATION_BUILD_BENCHMARKS)
   enable_testing()

@@ -3,6 +3,7 @@
 # the result; the math lives in Filters/Core.
 set(classes
   vtkImplicitNormals
+  vtkPhongLobeSource
   vtkPhongShading
   vtkReflectionVectors
   vtkSurfaceNormals)

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhongMapping.h"
 
+#include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -62,7 +65,7 @@ bool CheckVtkFields(vtkLight* light, std::string& error)
   } vectors[] = {
     { "AmbientColor", ToVec(light->GetAmbientColor()), true },
     { "DiffuseColor", ToVec(light->GetDiffuseColor()), true },
-    { "SpecularColor", ToVec(light->GetSpecularColor()), true },
+    { "SpecularColor", LightSpecularColor(light), true },
     { "Position", ToVec(light->GetPosition()), false },
     { "FocalPoint", ToVec(light->GetFocalPoint()), false },
     { "AttenuationValues", ToVec(light->GetAttenuationValues()), false },
@@ -140,11 +143,29 @@ const char* VtkFieldOf(const char* coreField, li::LightType type)
 }
 } // namespace
 
+vtkInformationDoubleVectorKey* SpecularColorKey()
+{
+  // Owned by VTK's key lookup table, as vtkInformationKeyMacro's keys are.
+  static vtkInformationDoubleVectorKey* key =
+    new vtkInformationDoubleVectorKey("LI_SPECULAR_COLOR", "li::vtk", 3);
+  return key;
+}
+
+glm::dvec3 LightSpecularColor(vtkLight* light)
+{
+  vtkInformation* info = light->GetInformation();
+  if (info && info->Has(SpecularColorKey()))
+  {
+    return ToVec(info->Get(SpecularColorKey()));
+  }
+  return ToVec(light->GetSpecularColor());
+}
+
 li::LightType MappedLightType(vtkLight* light)
 {
   const double intensity = light->GetIntensity();
   const glm::dvec3 diffuse = ToVec(light->GetDiffuseColor()) * intensity;
-  const glm::dvec3 specular = ToVec(light->GetSpecularColor()) * intensity;
+  const glm::dvec3 specular = LightSpecularColor(light) * intensity;
   if (IsBlack(diffuse) && IsBlack(specular))
   {
     return li::LightType::Ambient;
@@ -249,7 +270,7 @@ bool ConvertLight(vtkLight* light,
   out.type = MappedLightType(light);
   out.ambient = ToVec(light->GetAmbientColor()) * intensity;
   out.diffuse = ToVec(light->GetDiffuseColor()) * intensity;
-  out.specular = ToVec(light->GetSpecularColor()) * intensity;
+  out.specular = LightSpecularColor(light) * intensity;
   out.position = position;
   out.attenuation = ToVec(light->GetAttenuationValues());
   out.spotExponent = light->GetExponent();

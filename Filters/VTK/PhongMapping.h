@@ -57,6 +57,7 @@ class vtkCamera;
 class vtkLight;
 class vtkLightCollection;
 class vtkProperty;
+class vtkInformationDoubleVectorKey;
 class vtkRenderer;
 
 namespace li
@@ -99,6 +100,19 @@ LOCALILLUMINATIONFILTERS_EXPORT bool ConvertMaterial(vtkProperty* property,
 
 /// vtkRenderer::Ambient (global ambient G); (0,0,0) for a null renderer.
 LOCALILLUMINATIONFILTERS_EXPORT glm::dvec3 GlobalAmbient(vtkRenderer* renderer);
+
+/**
+ * A light's specular colour Ls (before Intensity): the value recorded under
+ * SpecularColorKey() in the light's vtkInformation when there is one, else
+ * vtkLight::SpecularColor. ParaView's Light proxy sets the diffuse colour with
+ * vtkLight::SetColor, which overwrites SpecularColor too; the plugin's
+ * Specular Color property records the user's choice in the key so that a
+ * later diffuse change does not lose it.
+ */
+LOCALILLUMINATIONFILTERS_EXPORT glm::dvec3 LightSpecularColor(vtkLight* light);
+
+/// The information key of LightSpecularColor (3 doubles).
+LOCALILLUMINATIONFILTERS_EXPORT vtkInformationDoubleVectorKey* SpecularColorKey();
 
 /// The model type a VTK light maps to, from its fields alone (no validation):
 /// Positional and !(ConeAngle >= 90) => Spot (so a NaN cone angle is a bad spot),

@@ -28,3 +28,8 @@ li_add_gtest(TestSurfaceNormals
 if(TARGET VTK::FiltersParallelDIY2)
   target_compile_definitions(TestSurfaceNormals PRIVATE LI_HAVE_GHOST_CELLS_GENERATOR)
 endif()
+
+li_add_gtest(TestPhongLobeSource
+  SOURCES TestPhongLobeSource.cxx
+  LIBRARIES LocalIllumination::Filters
+  LABELS filters)

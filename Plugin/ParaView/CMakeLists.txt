@@ -1,0 +1,16 @@
+# The ParaView plugin: server-manager XML over the LocalIllumination modules.
+# The modules are built once at the top level (Filters and Rendering for plain
+# VTK users too, Representations with ParaView) and wrapped for ParaView's
+# client-server layer here.
+paraview_add_plugin(LocalIllumination
+  REQUIRED_ON_CLIENT
+  REQUIRED_ON_SERVER
+  VERSION "${PROJECT_VERSION}"
+  MODULES LocalIllumination::Filters LocalIllumination::Rendering LocalIllumination::Representations
+  SERVER_MANAGER_XML
+    LocalIlluminationFilters.xml
+    LocalIlluminationLights.xml
+    LocalIlluminationRepresentations.xml
+  # The generated help needs Qt5 development files and qhelpgenerator; the
+  # <Documentation> of every property still shows as its tooltip.
+  XML_DOCUMENTATION OFF)

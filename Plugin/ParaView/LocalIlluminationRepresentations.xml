@@ -1,0 +1,156 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- The "Phong Surface" representation: ParaView's Surface with its
+         mappers replaced by vtkCompositePhongMapper. -->
+    <RepresentationProxy name="PhongSurfaceRepresentation" class="vtkPhongSurfaceRepresentation"
+      processes="client|renderserver|dataserver" base_proxygroup="representations"
+      base_proxyname="SurfaceRepresentation">
+      <Documentation>
+        The surface lit by the lecture's Phong model on the GPU: global ambient,
+        ambient-only, point, distant and spot lights with separate ambient,
+        diffuse and specular colours (see the extended Light Inspector),
+        attenuation 1/(a + b q + c q^2), spot exponent, unbounded shininess,
+        clamped to [0, 1].
+      </Documentation>
+      <DoubleVectorProperty name="PhongShininess" label="Phong Shininess" command="SetPhongShininess"
+        number_of_elements="1" default_values="-1">
+        <Documentation>
+          Shininess alpha of the specular term, unbounded (the Specular Power of
+          the Lighting section stops at 128). Negative: use Specular Power.
+          Default: -1.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SpecularModel" label="Specular Model" command="SetSpecularModel"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Phong" value="0" />
+          <Entry text="Blinn-Phong" value="1" />
+        </EnumerationDomain>
+        <Documentation>Phong max(0, r.v)^alpha or Blinn-Phong max(0, n.h)^alpha. Default: Phong.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PhongInterpolation" label="Phong Interpolation" command="SetPhongInterpolation"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry text="Per Fragment" value="0" />
+          <Entry text="Per Vertex" value="1" />
+        </EnumerationDomain>
+        <Documentation>Evaluate the model per fragment (Phong shading) or per vertex (Gouraud). Default: Per Fragment.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClampColor" label="Clamp Color" command="SetClamp"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Clamp the colour to [0, 1] per channel. Default: on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseGlobalAmbient" label="Use Global Ambient" command="SetUseGlobalAmbient"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Use Global Ambient as the global ambient light G instead of the renderer's ambient (black in ParaView). Default: off.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GlobalAmbient" label="Global Ambient" command="SetGlobalAmbient"
+        number_of_elements="3" default_values="0 0 0">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
+        <Documentation>The global ambient light G = [GR GG GB]. Default: black.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="UseGlobalAmbient" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ShaderSpecialization" label="Shader Specialization" command="SetSpecialization"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Generate only the shader code the scene needs (on), or one all-features shader (off). Default: on.</Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="GeometryRepresentation">
+      <Documentation>Adds the "Phong Surface" representation type.</Documentation>
+      <RepresentationType subproxy="PhongSurfaceRepresentation" text="Phong Surface" />
+      <SubProxy>
+        <Proxy name="PhongSurfaceRepresentation" proxygroup="representations" proxyname="PhongSurfaceRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation" />
+        <ExposedProperties>
+          <PropertyGroup label="Phong Surface">
+            <Property name="PhongShininess" />
+            <Property name="SpecularModel" />
+            <Property name="PhongInterpolation" />
+            <Property name="ClampColor" />
+            <Property name="UseGlobalAmbient" />
+            <Property name="GlobalAmbient" />
+            <Property name="ShaderSpecialization" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <Extension name="UnstructuredGridRepresentation">
+      <Documentation>Adds the "Phong Surface" representation type.</Documentation>
+      <RepresentationType subproxy="PhongSurfaceRepresentation" text="Phong Surface" />
+      <SubProxy>
+        <Proxy name="PhongSurfaceRepresentation" proxygroup="representations" proxyname="PhongSurfaceRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation" />
+        <ExposedProperties>
+          <PropertyGroup label="Phong Surface">
+            <Property name="PhongShininess" />
+            <Property name="SpecularModel" />
+            <Property name="PhongInterpolation" />
+            <Property name="ClampColor" />
+            <Property name="UseGlobalAmbient" />
+            <Property name="GlobalAmbient" />
+            <Property name="ShaderSpecialization" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <Extension name="UniformGridRepresentation">
+      <Documentation>Adds the "Phong Surface" representation type.</Documentation>
+      <RepresentationType subproxy="PhongSurfaceRepresentation" text="Phong Surface" />
+      <SubProxy>
+        <Proxy name="PhongSurfaceRepresentation" proxygroup="representations" proxyname="PhongSurfaceRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation" />
+        <ExposedProperties>
+          <PropertyGroup label="Phong Surface">
+            <Property name="PhongShininess" />
+            <Property name="SpecularModel" />
+            <Property name="PhongInterpolation" />
+            <Property name="ClampColor" />
+            <Property name="UseGlobalAmbient" />
+            <Property name="GlobalAmbient" />
+            <Property name="ShaderSpecialization" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+
+    <Extension name="StructuredGridRepresentation">
+      <Documentation>Adds the "Phong Surface" representation type.</Documentation>
+      <RepresentationType subproxy="PhongSurfaceRepresentation" text="Phong Surface" />
+      <SubProxy>
+        <Proxy name="PhongSurfaceRepresentation" proxygroup="representations" proxyname="PhongSurfaceRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation" />
+        <ExposedProperties>
+          <PropertyGroup label="Phong Surface">
+            <Property name="PhongShininess" />
+            <Property name="SpecularModel" />
+            <Property name="PhongInterpolation" />
+            <Property name="ClampColor" />
+            <Property name="UseGlobalAmbient" />
+            <Property name="GlobalAmbient" />
+            <Property name="ShaderSpecialization" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

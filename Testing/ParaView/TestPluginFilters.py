@@ -1,0 +1,100 @@
+# pvbatch TestPluginFilters.py: Surface Normals, Reflection Vectors and Phong
+# Shading (CPU) through paraview.simple, checked against analytic answers.
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from li_testing import check, finish  # noqa: E402
+
+from paraview.simple import *  # noqa: E402,F401,F403
+from paraview import servermanager  # noqa: E402
+from vtkmodules.numpy_interface import dataset_adapter as dsa  # noqa: E402
+import numpy  # noqa: E402
+
+LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
+
+
+def fetch(proxy):
+    return dsa.WrapDataObject(servermanager.Fetch(proxy))
+
+
+def degrees(a, b):
+    cross = numpy.linalg.norm(numpy.cross(a, b), axis=1)
+    return numpy.degrees(numpy.arctan2(cross, numpy.sum(a * b, axis=1)))
+
+
+# --- Surface Normals on a sphere: Max weighting against (p - c)/|p - c| ----
+sphere = Sphere(Radius=2.0, Center=[0.5, 0.0, -1.0], ThetaResolution=96, PhiResolution=49)
+normals = SurfaceNormals(Input=sphere)
+normals.Splitting = 0
+normals.UpdatePipeline()
+data = fetch(normals)
+p = numpy.array(data.Points, dtype=numpy.float64)
+n = numpy.array(data.PointData["Normals"], dtype=numpy.float64)
+exact = p - numpy.array([0.5, 0.0, -1.0])
+exact /= numpy.linalg.norm(exact, axis=1)[:, None]
+error = degrees(n, exact)
+print("Surface Normals (Max) on a 96x49 sphere: mean %.3g, max %.3g degrees over %d points"
+      % (error.mean(), error.max(), len(p)))
+check(error.max() <= 1e-3, "Max-weighted normals within 1e-3 degrees (got %.3g)" % error.max())
+normals.WeightingMode = "Uniform"
+normals.UpdatePipeline()
+uniform = degrees(numpy.array(fetch(normals).PointData["Normals"], dtype=numpy.float64), exact)
+print("Surface Normals (Uniform): mean %.3g, max %.3g degrees" % (uniform.mean(), uniform.max()))
+check(uniform.max() > error.max(), "Uniform weighting is less accurate than Max on a sphere")
+normals.WeightingMode = "Max"
+
+# --- Reflection Vectors on the plane z = 0, light at 45 degrees -------------
+plane = Plane(XResolution=4, YResolution=4)
+flat = SurfaceNormals(Input=plane)
+flat.UpdatePipeline()
+view = CreateRenderView()
+light = AddLight(view=view)
+light.Coords = "Scene"
+light.Type = "Directional"
+light.Position = [1.0, 0.0, 1.0]
+light.FocalPoint = [0.0, 0.0, 0.0]
+reflection = ReflectionVectors(Input=flat, Lights=[light])
+reflection.EyePosition = [0.0, 0.0, 100.0]
+reflection.EyeFocalPoint = [0.0, 0.0, 0.0]
+reflection.UpdatePipeline()
+out = fetch(reflection)
+r = numpy.array(out.PointData["Reflection_0"])
+s = math.sqrt(0.5)
+check(numpy.abs(r - numpy.array([-s, 0.0, s])).max() < 1e-6, "Reflection_0 = (-1, 0, 1)/sqrt 2")
+check(numpy.abs(numpy.array(out.PointData["NdotL_0"]) - s).max() < 1e-6, "NdotL_0 = cos 45")
+# v = (0,0,100) - p: r.v = cos of the angle between r and v.
+pts = numpy.array(out.Points, dtype=numpy.float64)
+v = numpy.array([0.0, 0.0, 100.0]) - pts
+v /= numpy.linalg.norm(v, axis=1)[:, None]
+check(numpy.abs(numpy.array(out.PointData["RdotV_0"]) - numpy.sum(r * v, axis=1)).max() < 1e-6,
+      "RdotV_0 = r.v")
+check("Normals" in out.PointData.keys(), "input arrays are kept")
+
+# --- Phong Shading (CPU): kd Ld cos45 + ks Ls (r.v)^alpha -------------------
+light.DiffuseColor = [1.0, 0.5, 0.25]
+light.SpecularColor = [1.0, 1.0, 1.0]
+shading = PhongShadingCPU(Input=flat, Lights=[light])
+shading.EyePosition = [0.0, 0.0, 100.0]
+shading.Diffuse = 0.8
+shading.DiffuseColor = [1.0, 1.0, 1.0]
+shading.Specular = 0.5
+shading.Shininess = 4.0
+shading.UpdatePipeline()
+color = numpy.array(fetch(shading).PointData["PhongColor"], dtype=numpy.float64)
+rv = numpy.sum(r * v, axis=1)
+expected = (0.8 * numpy.array([1.0, 0.5, 0.25])[None, :] * s
+            + 0.5 * numpy.maximum(rv, 0.0)[:, None] ** 4.0)
+check(numpy.abs(color - numpy.clip(expected, 0, 1)).max() < 1e-6,
+      "PhongColor = kd Ld cos45 + ks Ls (r.v)^4 (max error %.3g)" % numpy.abs(color - expected).max())
+light.AmbientColor = [0.2, 0.2, 0.2]
+shading.Ambient = 0.5
+shading.GlobalAmbient = [0.1, 0.0, 0.0]
+shading.UpdatePipeline()
+ambient = numpy.array(fetch(shading).PointData["PhongColor"], dtype=numpy.float64) - color
+check(numpy.abs(ambient - numpy.array([0.15, 0.1, 0.1])[None, :]).max() < 1e-6,
+      "ambient = ka (G + La) = 0.5 ((0.1,0,0) + 0.2)")
+
+del view
+finish()

@@ -1,0 +1,75 @@
+"""Helpers for the pvbatch tests: checks that count failures, and the image
+comparison of Testing/Support/ImageCompare.h (same thresholds, same
+LI_REGENERATE_BASELINES switch) for screenshots saved by ParaView."""
+import os
+import sys
+
+import numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+SOURCE_DIR = os.environ["LOCALILLUMINATION_SOURCE_DIR"]
+OUTPUT_DIR = os.environ.get("LOCALILLUMINATION_OUTPUT_DIR", os.getcwd())
+FAIL_DIFFERENCE = 2.0 / 255.0
+MAX_FAILING_FRACTION = 0.0005
+MAX_MEAN_ERROR = 0.25 / 255.0
+
+failures = []
+
+
+def check(condition, message):
+    """Records a failed check (and prints it) without stopping the test."""
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+    return condition
+
+
+def finish():
+    """Ends pvbatch with the test's status (os._exit: pvbatch crashes on sys.exit with live views)."""
+    print("%d checks failed" % len(failures) if failures else "all checks passed")
+    sys.stdout.flush()
+    os._exit(1 if failures else 0)
+
+
+def read_png(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    width, height, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
+    return pixels.reshape(height, width, -1)[:, :, :3].astype(numpy.float64) / 255.0
+
+
+def compare_images(actual, baseline):
+    """(passed, message) with the thresholds of ImageCompare.h."""
+    if actual.shape != baseline.shape:
+        return False, "size mismatch: %s vs %s" % (actual.shape, baseline.shape)
+    diff = numpy.abs(actual - baseline)
+    failing = int(numpy.count_nonzero(diff.max(axis=2) > FAIL_DIFFERENCE))
+    total = actual.shape[0] * actual.shape[1]
+    mean = float(diff.mean())
+    passed = failing <= MAX_FAILING_FRACTION * total and mean <= MAX_MEAN_ERROR
+    return passed, "%s: %d of %d pixels differ by more than 2/255, mean error %.3f/255, max %.0f/255" % (
+        "match" if passed else "MISMATCH", failing, total, mean * 255, diff.max() * 255)
+
+
+def baseline_path(name):
+    return os.path.join(SOURCE_DIR, "Data", "Baselines", name + ".png")
+
+
+def compare_with_baseline(actual_png, name):
+    """Compares a saved screenshot with Data/Baselines/<name>.png."""
+    path = baseline_path(name)
+    if os.environ.get("LI_REGENERATE_BASELINES", "0") not in ("", "0"):
+        import shutil
+        shutil.copyfile(actual_png, path)
+        print("baseline regenerated:", path)
+        return True
+    if not os.path.exists(path):
+        return check(False, "missing baseline %s (the rendered image is %s); inspect it and rerun with "
+                     "LI_REGENERATE_BASELINES=1" % (path, actual_png))
+    passed, message = compare_images(read_png(actual_png), read_png(path))
+    print(name, message)
+    return check(passed, "%s: %s (actual %s)" % (name, message, actual_png))
