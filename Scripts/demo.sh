@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Scripts/demo.sh [OUTPUT.png]: set up a fresh machine, build, and render the
-# demo scene to a PNG (default: ./demo.png), printing its path.
+# demo with pvbatch and the plugin: the Stanford bunny through Surface Normals,
+# Reflection Vectors and a Phong Surface lit by the lecture's four light types.
+# Writes OUTPUT.png (default ./demo.png) and OUTPUT-compare.png (ParaView's
+# default lighting beside the Phong Surface) and prints their paths.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build="$here/build"
 output=$(realpath -m "${1:-demo.png}")
 "$here/Scripts/setup.sh" "$build"
-xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Demo/LocalIlluminationDemo" "$output"
+mkdir -p "$(dirname "$output")"
+LOCALILLUMINATION_PLUGIN="$build/lib/paraview-5.11/plugins/LocalIllumination/LocalIllumination.so" \
+  xvfb-run -a -s "-screen 0 1920x1080x24" pvbatch "$here/Scripts/demo.py" "$output"

@@ -7,7 +7,7 @@ function(li_add_pvbatch_test name script)
   add_test(NAME ParaView.${name}
     COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
   set_tests_properties(ParaView.${name} PROPERTIES
-    ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images"
     FIXTURES_REQUIRED Xvfb
     LABELS paraview
     TIMEOUT 300)
@@ -16,3 +16,4 @@ endfunction()
 li_add_pvbatch_test(ImplicitNormals TestImplicitNormals.py)
 li_add_pvbatch_test(PhongLobe TestPhongLobe.py)
 li_add_pvbatch_test(PluginFilters TestPluginFilters.py)
+li_add_pvbatch_test(PhongSurface TestPhongSurface.py)

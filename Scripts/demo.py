@@ -1,0 +1,124 @@
+# pvbatch Scripts/demo.py OUTPUT.png  (run by Scripts/demo.sh)
+#
+# The Stanford bunny through the plugin: Surface Normals, Reflection Vectors
+# (arrows for one light) and a Phong Surface lit by global ambient, a point
+# light with attenuation, a spot light and a distant light. Writes OUTPUT.png
+# and OUTPUT-compare.png (ParaView's default lighting of the same lights on
+# the left, the Phong Surface on the right).
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkFiltersCore import vtkImageAppend
+
+here = os.path.dirname(os.path.abspath(__file__))
+output = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "demo.png")
+LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
+
+bunny = LegacyVTKReader(FileNames=[os.path.join(here, "..", "Data", "Meshes", "bunny.vtk")])
+normals = SurfaceNormals(Input=bunny)  # Max weighting, splitting at 30 degrees
+normals.UpdatePipeline()
+
+view = CreateRenderView()
+view.ViewSize = [800, 700]
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.05, 0.05, 0.08]
+view.UseLight = 0  # no light kit: only the lights below
+
+# The lecture's four light types.
+point = AddLight(view=view)
+point.Coords = "Scene"
+point.Type = "Positional"
+point.ConeAngle = 180.0  # >= 90: a point light
+point.Position = [-6.0, 6.0, 8.0]
+point.DiffuseColor = [1.0, 0.85, 0.6]
+point.SpecularColor = [1.0, 1.0, 1.0]
+point.Attenuation = [0.3, 0.05, 0.003]
+spot = AddLight(view=view)
+spot.Coords = "Scene"
+spot.Type = "Positional"
+spot.Position = [6.0, 8.0, 4.0]
+spot.FocalPoint = [0.0, 1.0, 0.0]
+spot.ConeAngle = 18.0
+spot.SpotExponent = 6.0
+spot.DiffuseColor = [0.45, 0.6, 1.0]
+spot.SpecularColor = [0.8, 0.9, 1.0]
+distant = AddLight(view=view)
+distant.Coords = "Scene"
+distant.Type = "Directional"
+distant.Position = [0.0, 2.0, -1.0]
+distant.FocalPoint = [0.0, 0.0, 0.0]
+distant.Intensity = 0.35
+distant.DiffuseColor = [1.0, 1.0, 1.0]
+distant.SpecularColor = [0.0, 0.0, 0.0]
+fill = AddLight(view=view)  # ambient-only: black diffuse and specular
+fill.Coords = "Scene"
+fill.DiffuseColor = [0.0, 0.0, 0.0]
+fill.SpecularColor = [0.0, 0.0, 0.0]
+fill.AmbientColor = [0.1, 0.1, 0.2]
+
+surface = Show(normals, view)
+surface.ColorArrayName = ["POINTS", ""]
+surface.DiffuseColor = [0.85, 0.72, 0.55]
+surface.AmbientColor = [0.85, 0.72, 0.55]
+surface.Ambient = 0.6
+surface.Diffuse = 0.9
+surface.Specular = 0.5
+surface.SpecularPower = 40.0
+
+# Reflection vectors of the spot light, as arrows on a subset of points.
+reflection = ReflectionVectors(Input=normals, Lights=[spot])
+reflection.ComputeRdotV = 0
+arrows = Glyph(Input=reflection, GlyphType="Arrow")
+arrows.OrientationArray = ["POINTS", "Reflection_0"]
+arrows.ScaleArray = ["POINTS", "No scale array"]
+arrows.ScaleFactor = 0.6
+arrows.GlyphMode = "Every Nth Point"
+arrows.Stride = 23
+arrowDisplay = Show(arrows, view)
+arrowDisplay.ColorArrayName = ["POINTS", ""]
+arrowDisplay.DiffuseColor = [0.3, 0.8, 1.0]
+
+view.CameraPosition = [3.0, 3.5, 15.0]
+view.CameraFocalPoint = [0.0, 1.5, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+view.CameraViewAngle = 30.0
+reflection.EyePosition = view.CameraPosition
+reflection.EyeFocalPoint = view.CameraFocalPoint
+
+
+def save(path):
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=view.ViewSize)
+
+
+# ParaView's default lighting of the same lights (one colour per light, no
+# ambient colours, no global ambient), then the Phong Surface.
+stock = output[:-4] + "-stock.png"
+surface.Representation = "Surface"
+save(stock)
+surface.Representation = "Phong Surface"
+surface.UseGlobalAmbient = 1
+surface.GlobalAmbient = [0.08, 0.08, 0.08]
+surface.PhongShininess = 60.0
+save(output)
+
+append = vtkImageAppend()
+for path in (stock, output):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    append.AddInputData(reader.GetOutput())
+append.SetAppendAxis(0)
+writer = vtkPNGWriter()
+writer.SetFileName(output[:-4] + "-compare.png")
+writer.SetInputConnection(append.GetOutputPort())
+writer.Write()
+os.remove(stock)
+print("wrote", output)
+print("wrote", output[:-4] + "-compare.png", "(left: ParaView's default lighting, right: Phong Surface)")
+sys.stdout.flush()
+del view
+os._exit(0)
