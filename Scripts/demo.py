@@ -8,6 +8,7 @@
 import os
 import sys
 
+import paraview.simple
 from paraview.simple import *  # noqa: F401,F403
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkFiltersCore import vtkImageAppend
@@ -15,6 +16,7 @@ from vtkmodules.vtkFiltersCore import vtkImageAppend
 here = os.path.dirname(os.path.abspath(__file__))
 output = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "demo.png")
 LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
+paraview.simple._DisableFirstRenderCameraReset()  # keep the camera set below
 
 bunny = LegacyVTKReader(FileNames=[os.path.join(here, "..", "Data", "Meshes", "bunny.vtk")])
 normals = SurfaceNormals(Input=bunny)  # Max weighting, splitting at 30 degrees
@@ -81,10 +83,12 @@ arrowDisplay = Show(arrows, view)
 arrowDisplay.ColorArrayName = ["POINTS", ""]
 arrowDisplay.DiffuseColor = [0.3, 0.8, 1.0]
 
-view.CameraPosition = [3.0, 3.5, 15.0]
+view.CameraPosition = [3.0, 3.5, 15.0]  # the direction; ResetCamera sets the distance
 view.CameraFocalPoint = [0.0, 1.5, 0.0]
 view.CameraViewUp = [0.0, 1.0, 0.0]
 view.CameraViewAngle = 30.0
+view.ResetCamera(False)
+GetActiveCamera().Dolly(1.3)
 reflection.EyePosition = view.CameraPosition
 reflection.EyeFocalPoint = view.CameraFocalPoint
 

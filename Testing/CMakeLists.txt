@@ -36,6 +36,7 @@ endif()
 if(LOCALILLUMINATION_BUILD_TESTING)
   add_test(NAME Consumer.FindPackage
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/Consumer
-      -DWORK=${PROJECT_BINARY_DIR}/Testing/Consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake)
-  set_tests_properties(Consumer.FindPackage PROPERTIES LABELS consumer TIMEOUT 600)
+      -DWORK=${PROJECT_BINARY_DIR}/Testing/Consumer -DDISPLAY_FILE=${PROJECT_BINARY_DIR}/Testing/Xvfb/display
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake)
+  set_tests_properties(Consumer.FindPackage PROPERTIES LABELS consumer TIMEOUT 600 FIXTURES_REQUIRED Xvfb)
 endif()

@@ -1,7 +1,13 @@
-// The README's example: exact sphere normals from the implicit function.
+// The README's example: exact sphere normals from the implicit function,
+// rendered offscreen by the Phong mapper with a spot light.
+#include <vtkActor.h>
 #include <vtkImplicitNormals.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
+#include <vtkPhongMapper.h>
 #include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkSphere.h>
 #include <vtkSphereSource.h>
 
@@ -11,17 +17,35 @@
 int main()
 {
   vtkNew<vtkSphereSource> source;
-  vtkNew<vtkSphere> sphere;
-  vtkNew<vtkImplicitNormals> normals;
+  vtkNew<vtkSphere> sphere;           // the exact implicit surface
+  vtkNew<vtkImplicitNormals> normals; // n = grad f / |grad f|
   normals->SetInputConnection(source->GetOutputPort());
   normals->SetImplicitFunction(sphere);
-  normals->Update();
+  vtkNew<vtkPhongMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  mapper->SetShininess(500); // beyond vtkProperty's 128
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+
+  vtkNew<vtkLight> spot; // a scene light: positional with a cone
+  spot->SetPositional(true);
+  spot->SetPosition(1, 1, 2);
+  spot->SetConeAngle(20);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->AddLight(spot);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->AddRenderer(renderer);
+  window->Render();
+
   double p[3], n[3];
   normals->GetOutput()->GetPoint(7, p);
   normals->GetOutput()->GetPointData()->GetNormals()->GetTuple(7, n);
   const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-  std::cout << "point 7 normal (" << n[0] << ", " << n[1] << ", " << n[2] << ")\n";
-  return std::abs(n[0] - p[0] / r) + std::abs(n[1] - p[1] / r) + std::abs(n[2] - p[2] / r) < 1e-6
-    ? 0
-    : 1;
+  const double error =
+    std::abs(n[0] - p[0] / r) + std::abs(n[1] - p[1] / r) + std::abs(n[2] - p[2] / r);
+  std::cout << "point 7 normal error " << error << ", shader rebuilds "
+            << mapper->GetShaderRebuildCount() << "\n";
+  return error < 1e-6 && mapper->GetShaderRebuildCount() == 1 ? 0 : 1;
 }
