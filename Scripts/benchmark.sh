@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Scripts/benchmark.sh [BUILD_DIR]: set up a fresh machine, build, and run the
-# surface-normals benchmark (ours against VTK, VTK-m, Open3D and a plain loop).
-# Writes Testing/Benchmarks/SurfaceNormals.{md,csv,png}. About 10 minutes on 2
-# cores; run it on an otherwise idle machine. BUILD_DIR defaults to ./build.
+# benchmarks, each writing its table (and plot) into Testing/Benchmarks/. The
+# surface-normals one (ours against VTK, VTK-m, Open3D and a plain loop; writes
+# SurfaceNormals.{md,csv,png}) took 6m39s on 2 cores. Timings are only as good
+# as the machine is idle. BUILD_DIR defaults to ./build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
@@ -25,3 +26,19 @@ out="$here/Testing/Benchmarks/SurfaceNormals"
 # Debian's python3 (python3-matplotlib from setup.sh), not a python3 on PATH.
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotSurfaceNormals.py" "$out.csv" "$out.png"
 echo "benchmark: $out.md, $out.csv, $out.png"
+
+# Reflection vectors and the CPU Phong twin against the memory floor. Page
+# faults are expensive on these VMs: keep freed memory in the heap so that the
+# kernels, not first-touch faults of each run's fresh output arrays, are timed.
+GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967295:glibc.malloc.trim_threshold=17179869184 \
+  "$build/Testing/Benchmarks/BenchReflectionVectors" \
+  --benchmark_out="$build/ReflectionVectors.json" --benchmark_out_format=json
+/usr/bin/python3 "$here/Testing/Benchmarks/BenchmarkTable.py" "$build/ReflectionVectors.json" \
+  "$here/Testing/Benchmarks/ReflectionVectors.md" "Reflection vectors and CPU Phong" "bash Scripts/benchmark.sh"
+
+# The Phong mapper against VTK's default mapper (llvmpipe under Xvfb).
+xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMapper" \
+  --out "$here/Testing/Benchmarks/PhongMapper"
+/usr/bin/python3 "$here/Testing/Benchmarks/PlotPhongMapper.py" "$here/Testing/Benchmarks/PhongMapper.csv" \
+  "$here/Testing/Benchmarks/PhongMapper.png"
+echo "benchmark: Testing/Benchmarks/{SurfaceNormals,ReflectionVectors,PhongMapper}.md"

@@ -9,6 +9,7 @@ build=${1:-"$here/build"}
 packages=(
   build-essential cmake clang-format
   paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
+  qtbase5-dev qttools5-dev qttools5-dev-tools qtxmlpatterns5-dev-tools
   libglm-dev libopenimageio-dev openimageio-tools
   googletest libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth

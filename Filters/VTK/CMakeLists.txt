@@ -3,6 +3,7 @@
 # the result; the math lives in Filters/Core.
 set(classes
   vtkImplicitNormals
+  vtkLightingAlgorithm
   vtkPhongLobeSource
   vtkPhongShading
   vtkReflectionVectors

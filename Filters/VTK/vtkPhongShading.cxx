@@ -25,45 +25,16 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkPhongShading);
-vtkCxxSetObjectMacro(vtkPhongShading, Lights, vtkLightCollection);
-vtkCxxSetObjectMacro(vtkPhongShading, Renderer, vtkRenderer);
-vtkCxxSetObjectMacro(vtkPhongShading, Camera, vtkCamera);
 
-void vtkPhongShading::AddLight(vtkLight* light)
-{
-  if (!this->Lights)
-  {
-    vtkNew<vtkLightCollection> lights;
-    this->SetLights(lights);
-  }
-  this->Lights->AddItem(light);
-  this->Modified();
-}
-
-void vtkPhongShading::RemoveAllLights()
-{
-  if (!this->Lights)
-  {
-    vtkNew<vtkLightCollection> lights;
-    this->SetLights(lights);
-  }
-  this->Lights->RemoveAllItems();
-  this->Modified();
-}
 vtkCxxSetObjectMacro(vtkPhongShading, Property, vtkProperty);
 
 vtkPhongShading::vtkPhongShading()
 {
   this->Property = vtkProperty::New();
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::NORMALS);
 }
 
 vtkPhongShading::~vtkPhongShading()
 {
-  this->SetLights(nullptr);
-  this->SetRenderer(nullptr);
-  this->SetCamera(nullptr);
   this->SetProperty(nullptr);
 }
 
@@ -115,21 +86,12 @@ void vtkPhongShading::SetSpecularPower(double power)
 
 vtkMTimeType vtkPhongShading::GetMTime()
 {
-  vtkMTimeType t = std::max(this->Superclass::GetMTime(),
-    li::vtk::detail::LightingMTime(this->Lights, this->Renderer, this->Camera));
+  vtkMTimeType t = this->Superclass::GetMTime();
   if (this->Property)
   {
     t = std::max(t, this->Property->GetMTime());
   }
   return t;
-}
-
-int vtkPhongShading::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
-  return 1;
 }
 
 namespace
@@ -331,16 +293,7 @@ int vtkPhongShading::RequestData(vtkInformation*,
 void vtkPhongShading::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Lights: " << this->Lights << "\n";
-  os << indent << "Renderer: " << this->Renderer << "\n";
-  os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "Property: " << this->Property << "\n";
-  os << indent << "EyePosition: (" << this->EyePosition[0] << ", " << this->EyePosition[1] << ", "
-     << this->EyePosition[2] << ")\n";
-  os << indent << "EyeFocalPoint: (" << this->EyeFocalPoint[0] << ", " << this->EyeFocalPoint[1]
-     << ", " << this->EyeFocalPoint[2] << ")\n";
-  os << indent << "EyeViewUp: (" << this->EyeViewUp[0] << ", " << this->EyeViewUp[1] << ", "
-     << this->EyeViewUp[2] << ")\n";
   os << indent << "ShininessOverride: " << this->ShininessOverride << "\n";
   os << indent << "GlobalAmbient: (" << this->GlobalAmbient[0] << ", " << this->GlobalAmbient[1]
      << ", " << this->GlobalAmbient[2] << ")\n";
@@ -349,6 +302,4 @@ void vtkPhongShading::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Clamp: " << this->Clamp << "\n";
   os << indent << "TwoSided: " << this->TwoSided << "\n";
   os << indent << "GenerateUnsignedCharColors: " << this->GenerateUnsignedCharColors << "\n";
-  os << indent << "ReportInvalid: " << this->ReportInvalid << "\n";
-  os << indent << "NumberOfInvalidPoints: " << this->NumberOfInvalidPoints << "\n";
 }

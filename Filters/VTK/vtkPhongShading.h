@@ -49,19 +49,15 @@
 #define vtkPhongShading_h
 
 #include "LocalIlluminationFiltersModule.h" // for export macro
-#include "vtkPassInputTypeAlgorithm.h"
+#include "vtkLightingAlgorithm.h"
 
-class vtkCamera;
-class vtkLight;
-class vtkLightCollection;
 class vtkProperty;
-class vtkRenderer;
 
-class LOCALILLUMINATIONFILTERS_EXPORT vtkPhongShading : public vtkPassInputTypeAlgorithm
+class LOCALILLUMINATIONFILTERS_EXPORT vtkPhongShading : public vtkLightingAlgorithm
 {
 public:
   static vtkPhongShading* New();
-  vtkTypeMacro(vtkPhongShading, vtkPassInputTypeAlgorithm);
+  vtkTypeMacro(vtkPhongShading, vtkLightingAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum SpecularModels
@@ -69,58 +65,6 @@ public:
     PHONG = 0,      ///< max(0, r.v)^alpha
     BLINN_PHONG = 1 ///< max(0, n.h)^alpha
   };
-
-  ///@{
-  /**
-   * The lights. When null, the Renderer's lights are used. Default: nullptr.
-   */
-  virtual void SetLights(vtkLightCollection* lights);
-  vtkGetObjectMacro(Lights, vtkLightCollection);
-  ///@}
-
-  ///@{
-  /**
-   * A renderer supplying the lights (when Lights is null), the camera (when
-   * Camera is null and the renderer has an active camera) and the global
-   * ambient (its Ambient, which replaces GlobalAmbient). Default: nullptr.
-   */
-  virtual void SetRenderer(vtkRenderer* renderer);
-  vtkGetObjectMacro(Renderer, vtkRenderer);
-  ///@}
-
-  ///@{
-  /**
-   * The camera: eye position (or view direction for a parallel projection)
-   * and the frame of headlights and camera lights. Default: nullptr.
-   */
-  virtual void SetCamera(vtkCamera* camera);
-  vtkGetObjectMacro(Camera, vtkCamera);
-  ///@}
-
-  ///@{
-  /**
-   * Add a light to Lights (created on first use), or empty it. For ParaView,
-   * whose light proxies are set one by one. RemoveAllLights leaves Lights an
-   * empty collection: no lights, not the Renderer's.
-   */
-  void AddLight(vtkLight* light);
-  void RemoveAllLights();
-  ///@}
-
-  ///@{
-  /**
-   * The viewer when there is no camera (neither Camera nor an active camera
-   * of Renderer): a perspective camera at EyePosition looking at
-   * EyeFocalPoint with EyeViewUp. It also places headlights and camera
-   * lights. Defaults: (0, 0, 1), (0, 0, 0) and (0, 1, 0), a default vtkCamera.
-   */
-  vtkSetVector3Macro(EyePosition, double);
-  vtkGetVector3Macro(EyePosition, double);
-  vtkSetVector3Macro(EyeFocalPoint, double);
-  vtkGetVector3Macro(EyeFocalPoint, double);
-  vtkSetVector3Macro(EyeViewUp, double);
-  vtkGetVector3Macro(EyeViewUp, double);
-  ///@}
 
   ///@{
   /**
@@ -208,25 +152,9 @@ public:
   vtkBooleanMacro(GenerateUnsignedCharColors, bool);
   ///@}
 
-  ///@{
   /**
-   * Add a uint8 point array "InvalidNormals", 1 where the point got black
-   * because its normal, coordinates or eye vector are unusable. Default: false.
-   */
-  vtkSetMacro(ReportInvalid, bool);
-  vtkGetMacro(ReportInvalid, bool);
-  vtkBooleanMacro(ReportInvalid, bool);
-  ///@}
-
-  /**
-   * Number of points shaded black for an unusable normal, position or eye
-   * vector in the last execution (summed over composite leaves).
-   */
-  vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
-
-  /**
-   * Includes the lights', renderer's, camera's and property's modification
-   * times.
+   * Includes the property's modification time (and, through the superclass,
+   * the lights', renderer's and camera's).
    */
   vtkMTimeType GetMTime() override;
 
@@ -237,24 +165,15 @@ protected:
   vtkProperty* EnsureProperty();
   ~vtkPhongShading() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  vtkLightCollection* Lights = nullptr;
-  vtkRenderer* Renderer = nullptr;
-  vtkCamera* Camera = nullptr;
   vtkProperty* Property = nullptr;
-  double EyePosition[3] = { 0.0, 0.0, 1.0 };
-  double EyeFocalPoint[3] = { 0.0, 0.0, 0.0 };
-  double EyeViewUp[3] = { 0.0, 1.0, 0.0 };
   double ShininessOverride = -1.0;
   double GlobalAmbient[3] = { 0.0, 0.0, 0.0 };
   int SpecularModel = PHONG;
   bool Clamp = true;
   bool TwoSided = false;
   bool GenerateUnsignedCharColors = false;
-  bool ReportInvalid = false;
-  vtkIdType NumberOfInvalidPoints = 0;
 
 private:
   vtkPhongShading(const vtkPhongShading&) = delete;

@@ -24,58 +24,10 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkReflectionVectors);
-vtkCxxSetObjectMacro(vtkReflectionVectors, Lights, vtkLightCollection);
-vtkCxxSetObjectMacro(vtkReflectionVectors, Renderer, vtkRenderer);
-vtkCxxSetObjectMacro(vtkReflectionVectors, Camera, vtkCamera);
 
-void vtkReflectionVectors::AddLight(vtkLight* light)
-{
-  if (!this->Lights)
-  {
-    vtkNew<vtkLightCollection> lights;
-    this->SetLights(lights);
-  }
-  this->Lights->AddItem(light);
-  this->Modified();
-}
+vtkReflectionVectors::vtkReflectionVectors() = default;
 
-void vtkReflectionVectors::RemoveAllLights()
-{
-  if (!this->Lights)
-  {
-    vtkNew<vtkLightCollection> lights;
-    this->SetLights(lights);
-  }
-  this->Lights->RemoveAllItems();
-  this->Modified();
-}
-
-vtkReflectionVectors::vtkReflectionVectors()
-{
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::NORMALS);
-}
-
-vtkReflectionVectors::~vtkReflectionVectors()
-{
-  this->SetLights(nullptr);
-  this->SetRenderer(nullptr);
-  this->SetCamera(nullptr);
-}
-
-vtkMTimeType vtkReflectionVectors::GetMTime()
-{
-  return std::max(this->Superclass::GetMTime(),
-    li::vtk::detail::LightingMTime(this->Lights, this->Renderer, this->Camera));
-}
-
-int vtkReflectionVectors::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
-  return 1;
-}
+vtkReflectionVectors::~vtkReflectionVectors() = default;
 
 namespace
 {
@@ -488,20 +440,9 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
 void vtkReflectionVectors::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Lights: " << this->Lights << "\n";
-  os << indent << "Renderer: " << this->Renderer << "\n";
-  os << indent << "Camera: " << this->Camera << "\n";
-  os << indent << "EyePosition: (" << this->EyePosition[0] << ", " << this->EyePosition[1] << ", "
-     << this->EyePosition[2] << ")\n";
-  os << indent << "EyeFocalPoint: (" << this->EyeFocalPoint[0] << ", " << this->EyeFocalPoint[1]
-     << ", " << this->EyeFocalPoint[2] << ")\n";
-  os << indent << "EyeViewUp: (" << this->EyeViewUp[0] << ", " << this->EyeViewUp[1] << ", "
-     << this->EyeViewUp[2] << ")\n";
   os << indent << "ComputeReflection: " << this->ComputeReflection << "\n";
   os << indent << "ComputeNdotL: " << this->ComputeNdotL << "\n";
   os << indent << "ComputeRdotV: " << this->ComputeRdotV << "\n";
   os << indent << "ComputeViewReflection: " << this->ComputeViewReflection << "\n";
-  os << indent << "ReportInvalid: " << this->ReportInvalid << "\n";
   os << indent << "OutputPrecision: " << this->OutputPrecision << "\n";
-  os << indent << "NumberOfInvalidPoints: " << this->NumberOfInvalidPoints << "\n";
 }

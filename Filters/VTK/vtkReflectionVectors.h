@@ -57,71 +57,14 @@
 #define vtkReflectionVectors_h
 
 #include "LocalIlluminationFiltersModule.h" // for export macro
-#include "vtkPassInputTypeAlgorithm.h"
+#include "vtkLightingAlgorithm.h"
 
-class vtkCamera;
-class vtkLight;
-class vtkLightCollection;
-class vtkRenderer;
-
-class LOCALILLUMINATIONFILTERS_EXPORT vtkReflectionVectors : public vtkPassInputTypeAlgorithm
+class LOCALILLUMINATIONFILTERS_EXPORT vtkReflectionVectors : public vtkLightingAlgorithm
 {
 public:
   static vtkReflectionVectors* New();
-  vtkTypeMacro(vtkReflectionVectors, vtkPassInputTypeAlgorithm);
+  vtkTypeMacro(vtkReflectionVectors, vtkLightingAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The lights. When null, the Renderer's lights are used. Default: nullptr.
-   */
-  virtual void SetLights(vtkLightCollection* lights);
-  vtkGetObjectMacro(Lights, vtkLightCollection);
-  ///@}
-
-  ///@{
-  /**
-   * A renderer supplying the lights (when Lights is null) and the camera
-   * (when Camera is null and the renderer has an active camera).
-   * Default: nullptr.
-   */
-  virtual void SetRenderer(vtkRenderer* renderer);
-  vtkGetObjectMacro(Renderer, vtkRenderer);
-  ///@}
-
-  ///@{
-  /**
-   * The camera: eye position (or view direction for a parallel projection),
-   * and the frame of headlights and camera lights. Default: nullptr.
-   */
-  virtual void SetCamera(vtkCamera* camera);
-  vtkGetObjectMacro(Camera, vtkCamera);
-  ///@}
-
-  ///@{
-  /**
-   * Add a light to Lights (created on first use), or empty it. For ParaView,
-   * whose light proxies are set one by one. RemoveAllLights leaves Lights an
-   * empty collection: no lights, not the Renderer's.
-   */
-  void AddLight(vtkLight* light);
-  void RemoveAllLights();
-  ///@}
-
-  ///@{
-  /**
-   * The viewer when there is no camera (neither Camera nor an active camera
-   * of Renderer): a perspective camera at EyePosition looking at
-   * EyeFocalPoint with EyeViewUp. It also places headlights and camera
-   * lights. Defaults: (0, 0, 1), (0, 0, 0) and (0, 1, 0), a default vtkCamera.
-   */
-  vtkSetVector3Macro(EyePosition, double);
-  vtkGetVector3Macro(EyePosition, double);
-  vtkSetVector3Macro(EyeFocalPoint, double);
-  vtkGetVector3Macro(EyeFocalPoint, double);
-  vtkSetVector3Macro(EyeViewUp, double);
-  vtkGetVector3Macro(EyeViewUp, double);
-  ///@}
 
   ///@{
   /**
@@ -165,16 +108,6 @@ public:
 
   ///@{
   /**
-   * Add a uint8 point array "InvalidNormals", 1 where the normal is zero or
-   * not finite or the point is not finite. Default: false.
-   */
-  vtkSetMacro(ReportInvalid, bool);
-  vtkGetMacro(ReportInvalid, bool);
-  vtkBooleanMacro(ReportInvalid, bool);
-  ///@}
-
-  ///@{
-  /**
    * Precision of the output arrays: vtkAlgorithm::SINGLE_PRECISION (float),
    * DOUBLE_PRECISION (double) or DEFAULT_PRECISION (that of the normals
    * array; float when it is neither float nor double). The computation is
@@ -184,37 +117,17 @@ public:
   vtkGetMacro(OutputPrecision, int);
   ///@}
 
-  /**
-   * Number of points with a zero or non-finite normal or non-finite
-   * coordinates in the last execution (summed over composite leaves).
-   */
-  vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
-
-  /**
-   * Includes the lights', renderer's and camera's modification times.
-   */
-  vtkMTimeType GetMTime() override;
-
 protected:
   vtkReflectionVectors();
   ~vtkReflectionVectors() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  vtkLightCollection* Lights = nullptr;
-  vtkRenderer* Renderer = nullptr;
-  vtkCamera* Camera = nullptr;
-  double EyePosition[3] = { 0.0, 0.0, 1.0 };
-  double EyeFocalPoint[3] = { 0.0, 0.0, 0.0 };
-  double EyeViewUp[3] = { 0.0, 1.0, 0.0 };
   bool ComputeReflection = true;
   bool ComputeNdotL = true;
   bool ComputeRdotV = true;
   bool ComputeViewReflection = false;
-  bool ReportInvalid = false;
   int OutputPrecision = DEFAULT_PRECISION;
-  vtkIdType NumberOfInvalidPoints = 0;
 
 private:
   vtkReflectionVectors(const vtkReflectionVectors&) = delete;

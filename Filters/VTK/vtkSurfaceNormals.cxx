@@ -34,7 +34,10 @@
 
 vtkStandardNewMacro(vtkSurfaceNormals);
 
-vtkSurfaceNormals::vtkSurfaceNormals() = default;
+vtkSurfaceNormals::vtkSurfaceNormals()
+  : Workspace(new li::NormalsWorkspace)
+{
+}
 vtkSurfaceNormals::~vtkSurfaceNormals() = default;
 
 namespace
@@ -146,7 +149,9 @@ const char* vtkSurfaceNormals::GetWeightingModeAsString()
 
 int vtkSurfaceNormals::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  // Any dataset is accepted so that a non-polygonal one (an unstructured grid
+  // from RedistributeDataSet, say) gets an error saying what to do.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
 }
@@ -245,7 +250,8 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
   if (!input || !output)
   {
     vtkErrorMacro("The input must be vtkPolyData or a vtkCompositeDataSet of vtkPolyData, not "
-      << (inputObject ? inputObject->GetClassName() : "nullptr") << ".");
+      << (inputObject ? inputObject->GetClassName() : "nullptr")
+      << ": apply Extract Surface (vtkDataSetSurfaceFilter) first.");
     return 0;
   }
   output->CopyStructure(input);
@@ -266,7 +272,7 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
     {
       vtkWarningMacro("Block " << block << " is a " << leaf->GetClassName()
                                << ", not vtkPolyData: passed through without normals "
-                                  "(apply vtkDataSetSurfaceFilter to it first).");
+                                  "(apply Extract Surface, vtkDataSetSurfaceFilter, first).");
       vtkSmartPointer<vtkDataObject> copy =
         vtkSmartPointer<vtkDataObject>::Take(leaf->NewInstance());
       copy->ShallowCopy(leaf);
@@ -371,6 +377,7 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   li::NormalsOptions options;
   options.weighting = Weighting(this->WeightingMode);
   options.doubleAccumulation = true;
+  options.workspace = this->Workspace.get();
   options.threads = this->NumberOfThreads > 0
     ? static_cast<unsigned>(this->NumberOfThreads)
     : static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));

@@ -78,7 +78,14 @@
 #include "LocalIlluminationFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class vtkPolyData;
+
+namespace li
+{
+struct NormalsWorkspace;
+}
 
 class LOCALILLUMINATIONFILTERS_EXPORT vtkSurfaceNormals : public vtkPolyDataAlgorithm
 {
@@ -289,6 +296,10 @@ protected:
   vtkIdType NumberOfSplitPoints = 0;
 
 private:
+  /// Scratch memory of the normals kernel, kept between executions: a fresh
+  /// 48 MB buffer per run costs more in page faults than the kernel itself.
+  std::unique_ptr<li::NormalsWorkspace> Workspace;
+
   vtkSurfaceNormals(const vtkSurfaceNormals&) = delete;
   void operator=(const vtkSurfaceNormals&) = delete;
 };

@@ -11,6 +11,6 @@ paraview_add_plugin(LocalIllumination
     LocalIlluminationFilters.xml
     LocalIlluminationLights.xml
     LocalIlluminationRepresentations.xml
-  # The generated help needs Qt5 development files and qhelpgenerator; the
-  # <Documentation> of every property still shows as its tooltip.
-  XML_DOCUMENTATION OFF)
+  # ParaView's help pages of every proxy and property, from the XML's
+  # <Documentation> (needs Qt5 Help, from Scripts/setup.sh).
+  XML_DOCUMENTATION ON)

@@ -85,8 +85,9 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
         </DataTypeDomain>
-        <Documentation>Polygonal data (or composite data of polydata). For unstructured grids apply Extract Surface first.</Documentation>
+        <Documentation>Polygonal data (or composite data of polydata). Other datasets (the unstructured grids of Redistribute DataSet, say) give an error saying to apply Extract Surface first.</Documentation>
       </InputProperty>
       <IntVectorProperty command="SetWeightingMode" default_values="3" name="WeightingMode" label="Weighting Mode" number_of_elements="1">
         <EnumerationDomain name="enum">

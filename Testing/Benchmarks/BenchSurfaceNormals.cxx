@@ -3,10 +3,11 @@
 // plain loop, with the memory floor from a triad measured in the same run.
 //
 // Usage: BenchSurfaceNormals [--out PREFIX] [--bunny PATH] [--quick]
-//                            [--mesh SPEC]... [--command TEXT]
+//                            [--mesh SPEC]... [--ours-only] [--command TEXT]
 // Writes PREFIX.md and PREFIX.csv (default ./SurfaceNormals); --quick runs
 // the 10k and 100k meshes only, --mesh only the meshes named (specs as in
-// BenchMeshes.h, e.g. ico:224); --command is the command the Markdown names.
+// BenchMeshes.h, e.g. ico:224), --ours-only skips Open3D, VTK and VTK-m;
+// --command is the command the Markdown names.
 // Scripts/benchmark.sh runs it and plots.
 #include "BenchHarness.h"
 #include "BenchMeshes.h"
@@ -180,6 +181,7 @@ public:
   bench::TriadResult triad1, triad2;
   std::string open3d; ///< path of BenchSurfaceNormalsOpen3D, empty if not built
   std::vector<Row> rows;
+  bool oursOnly = false; ///< skip Open3D, VTK and VTK-m (quick checks of the kernels)
 
   void RunMesh(bench::Mesh& mesh)
   {
@@ -228,10 +230,15 @@ public:
       {
         for (unsigned threads : { 1u, 2u })
         {
+          // A workspace reused across calls, as the API intends (and
+          // vtkSurfaceNormals does): its scratch sums are not page-faulted
+          // in anew by every call.
+          li::NormalsWorkspace workspace;
           li::NormalsOptions options;
           options.weighting = w;
           options.doubleAccumulation = dbl;
           options.threads = threads;
+          options.workspace = &workspace;
           Row row = base;
           row.ours = true;
           row.weighting = li::ToString(w);
@@ -269,6 +276,10 @@ public:
 
     // Open3D, in its own process, on one thread (OMP_NUM_THREADS=2 measured
     // the same: its vertex-normal loop is serial).
+    if (this->oursOnly)
+    {
+      return;
+    }
     if (!this->open3d.empty())
     {
       const unsigned threads = 1;
@@ -713,6 +724,7 @@ int main(int argc, char* argv[])
   std::string command = "bash Scripts/benchmark.sh";
   bool quick = false;
   std::vector<std::string> only;
+  Runner runner;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -728,6 +740,10 @@ int main(int argc, char* argv[])
     {
       quick = true;
     }
+    else if (a == "--ours-only")
+    {
+      runner.oursOnly = true;
+    }
     else if (a == "--mesh" && i + 1 < argc)
     {
       only.push_back(argv[++i]);
@@ -739,13 +755,13 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: " << argv[0]
-                << " [--out PREFIX] [--bunny PATH] [--quick] [--mesh SPEC]... [--command TEXT]\n";
+                << " [--out PREFIX] [--bunny PATH] [--quick] [--mesh SPEC]... [--ours-only] "
+                   "[--command TEXT]\n";
       return 2;
     }
   }
 
   const double start = bench::NowMs();
-  Runner runner;
 #ifdef LI_BENCH_OPEN3D
   runner.open3d = LI_BENCH_OPEN3D;
 #endif

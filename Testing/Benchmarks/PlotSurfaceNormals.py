@@ -68,7 +68,7 @@ def main(csv_path, png_path):
             peer_color[key] = c
             style[key] = dict(color=c, linestyle=(0, (1, 1)) if "VTK" in r["build"] else "-")
 
-    fig, axes = plt.subplots(2, len(FAMILIES), figsize=(19, 11), squeeze=False)
+    fig, axes = plt.subplots(2, len(FAMILIES), figsize=(19, 10.5), squeeze=False)
     for col, fam in enumerate(FAMILIES):
         for row_i, (field, name) in enumerate([("mean_err_deg", "mean"), ("max_err_deg", "max")]):
             ax = axes[row_i][col]
@@ -106,7 +106,7 @@ def main(csv_path, png_path):
                frameon=False)
     fig.suptitle("Point normals: time vs angular error (ours -O3; VTK/VTK-m peers: ParaView's "
                  "VTK 9.2, Debian -O0 build, dotted)", fontsize=12)
-    fig.tight_layout(rect=(0, 0.2, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.16, 1, 0.97))
     fig.savefig(png_path, dpi=100)
     print(f"wrote {png_path}")
 

@@ -3,6 +3,7 @@
 // and against vtkPolyDataNormals where the two should agree.
 #include "vtkSurfaceNormals.h"
 
+#include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCleanPolyData.h"
@@ -26,6 +27,7 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkSphereSource.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkStripper.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
@@ -1395,3 +1397,24 @@ TEST(SurfaceNormals, GhostCellsFromVtkGhostCellsGeneratorCloseTheSeam)
   EXPECT_LT(worst, 1e-12);
 }
 #endif
+
+TEST(SurfaceNormals, UnstructuredGridInputSaysToExtractTheSurface)
+{
+  // What RedistributeDataSet hands on in ParaView: an unstructured grid.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->Update();
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(sphere->GetOutput()->GetPoints());
+  grid->Allocate(sphere->GetOutput()->GetNumberOfCells());
+  for (vtkIdType c = 0; c < sphere->GetOutput()->GetNumberOfCells(); ++c)
+  {
+    grid->InsertNextCell(VTK_TRIANGLE, sphere->GetOutput()->GetCell(c)->GetPointIds());
+  }
+  vtkNew<vtkSurfaceNormals> filter;
+  vtkSmartPointer<EventCounter> events = Watch(filter);
+  filter->SetInputData(grid);
+  filter->Update();
+  EXPECT_GE(events->Errors, 1);
+  EXPECT_NE(events->Messages.find("vtkUnstructuredGrid: apply Extract Surface"), std::string::npos)
+    << events->Messages;
+}

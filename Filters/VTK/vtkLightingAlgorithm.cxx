@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLightingAlgorithm.h"
+
+#include "LightingInputs.h"
+
+#include "vtkCamera.h"
+#include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkNew.h"
+#include "vtkRenderer.h"
+
+#include <algorithm>
+
+vtkCxxSetObjectMacro(vtkLightingAlgorithm, Lights, vtkLightCollection);
+vtkCxxSetObjectMacro(vtkLightingAlgorithm, Renderer, vtkRenderer);
+vtkCxxSetObjectMacro(vtkLightingAlgorithm, Camera, vtkCamera);
+
+vtkLightingAlgorithm::vtkLightingAlgorithm()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::NORMALS);
+}
+
+vtkLightingAlgorithm::~vtkLightingAlgorithm()
+{
+  this->SetLights(nullptr);
+  this->SetRenderer(nullptr);
+  this->SetCamera(nullptr);
+}
+
+void vtkLightingAlgorithm::AddLight(vtkLight* light)
+{
+  if (!this->Lights)
+  {
+    vtkNew<vtkLightCollection> lights;
+    this->SetLights(lights);
+  }
+  this->Lights->AddItem(light);
+  this->Modified();
+}
+
+void vtkLightingAlgorithm::RemoveAllLights()
+{
+  if (!this->Lights)
+  {
+    vtkNew<vtkLightCollection> lights;
+    this->SetLights(lights);
+  }
+  this->Lights->RemoveAllItems();
+  this->Modified();
+}
+
+vtkMTimeType vtkLightingAlgorithm::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(),
+    li::vtk::detail::LightingMTime(this->Lights, this->Renderer, this->Camera));
+}
+
+int vtkLightingAlgorithm::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+void vtkLightingAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Lights: " << this->Lights << "\n";
+  os << indent << "Renderer: " << this->Renderer << "\n";
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "EyePosition: (" << this->EyePosition[0] << ", " << this->EyePosition[1] << ", "
+     << this->EyePosition[2] << ")\n";
+  os << indent << "EyeFocalPoint: (" << this->EyeFocalPoint[0] << ", " << this->EyeFocalPoint[1]
+     << ", " << this->EyeFocalPoint[2] << ")\n";
+  os << indent << "EyeViewUp: (" << this->EyeViewUp[0] << ", " << this->EyeViewUp[1] << ", "
+     << this->EyeViewUp[2] << ")\n";
+  os << indent << "ReportInvalid: " << this->ReportInvalid << "\n";
+  os << indent << "NumberOfInvalidPoints: " << this->NumberOfInvalidPoints << "\n";
+}

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkLightingAlgorithm
+ * @brief   superclass of the filters that evaluate the lighting model at points:
+ * lights, a viewer and point normals
+ *
+ * vtkLightingAlgorithm holds what vtkReflectionVectors and vtkPhongShading
+ * both take: the lights (a vtkLightCollection, lights added one by one, or
+ * the lights of a vtkRenderer), the viewer (a vtkCamera, the renderer's
+ * active camera, or an eye frame for pipelines without a view, as in
+ * pvbatch), the point normals (input array 0, by default the active point
+ * normals) and the report of points without a usable normal. Lights are mapped
+ * to the model by li::vtk::ConvertLight (PhongMapping.h). The output is the
+ * input (any vtkDataSet or composite dataset) with the subclass's arrays
+ * added; every input array is kept.
+ *
+ * @sa vtkReflectionVectors vtkPhongShading li::vtk::ConvertLight
+ */
+#ifndef vtkLightingAlgorithm_h
+#define vtkLightingAlgorithm_h
+
+#include "LocalIlluminationFiltersModule.h" // for export macro
+#include "vtkPassInputTypeAlgorithm.h"
+
+class vtkCamera;
+class vtkLight;
+class vtkLightCollection;
+class vtkRenderer;
+
+class LOCALILLUMINATIONFILTERS_EXPORT vtkLightingAlgorithm : public vtkPassInputTypeAlgorithm
+{
+public:
+  vtkTypeMacro(vtkLightingAlgorithm, vtkPassInputTypeAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The lights. When null, the Renderer's lights are used. Default: nullptr.
+   */
+  virtual void SetLights(vtkLightCollection* lights);
+  vtkGetObjectMacro(Lights, vtkLightCollection);
+  ///@}
+
+  ///@{
+  /**
+   * Add a light to Lights (created on first use), or empty it. For ParaView,
+   * whose light proxies are set one by one. RemoveAllLights leaves Lights an
+   * empty collection: no lights, not the Renderer's.
+   */
+  void AddLight(vtkLight* light);
+  void RemoveAllLights();
+  ///@}
+
+  ///@{
+  /**
+   * A renderer supplying the lights (when Lights is null) and the camera
+   * (when Camera is null and the renderer has an active camera);
+   * vtkPhongShading also takes its global ambient from it. Default: nullptr.
+   */
+  virtual void SetRenderer(vtkRenderer* renderer);
+  vtkGetObjectMacro(Renderer, vtkRenderer);
+  ///@}
+
+  ///@{
+  /**
+   * The camera: eye position (or view direction for a parallel projection),
+   * and the frame of headlights and camera lights. Default: nullptr.
+   */
+  virtual void SetCamera(vtkCamera* camera);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /**
+   * The viewer when there is no camera (neither Camera nor an active camera
+   * of Renderer): a perspective camera at EyePosition looking at
+   * EyeFocalPoint with EyeViewUp. It also places headlights and camera
+   * lights. Defaults: (0, 0, 1), (0, 0, 0) and (0, 1, 0), a default vtkCamera.
+   */
+  vtkSetVector3Macro(EyePosition, double);
+  vtkGetVector3Macro(EyePosition, double);
+  vtkSetVector3Macro(EyeFocalPoint, double);
+  vtkGetVector3Macro(EyeFocalPoint, double);
+  vtkSetVector3Macro(EyeViewUp, double);
+  vtkGetVector3Macro(EyeViewUp, double);
+  ///@}
+
+  ///@{
+  /**
+   * Add a uint8 point array "InvalidNormals", 1 at points whose normal,
+   * coordinates or eye vector are unusable (zero or not finite). Default:
+   * false.
+   */
+  vtkSetMacro(ReportInvalid, bool);
+  vtkGetMacro(ReportInvalid, bool);
+  vtkBooleanMacro(ReportInvalid, bool);
+  ///@}
+
+  /**
+   * Number of points without a usable normal, position or eye vector in the
+   * last execution (summed over composite leaves).
+   */
+  vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
+
+  /**
+   * Includes the lights', renderer's and camera's modification times.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkLightingAlgorithm();
+  ~vtkLightingAlgorithm() override;
+
+  /// Any vtkDataSet, or a vtkCompositeDataSet of them.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  vtkLightCollection* Lights = nullptr;
+  vtkRenderer* Renderer = nullptr;
+  vtkCamera* Camera = nullptr;
+  double EyePosition[3] = { 0.0, 0.0, 1.0 };
+  double EyeFocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double EyeViewUp[3] = { 0.0, 1.0, 0.0 };
+  bool ReportInvalid = false;
+  vtkIdType NumberOfInvalidPoints = 0;
+
+private:
+  vtkLightingAlgorithm(const vtkLightingAlgorithm&) = delete;
+  void operator=(const vtkLightingAlgorithm&) = delete;
+};
+
+#endif
