@@ -56,9 +56,9 @@
  * normals of the whole mesh at every non-ghost point. Ghost cells and points
  * are kept in the output with their vtkGhostType flags, as other VTK filters
  * do. (Consistency and AutoOrientNormals work per piece: a partitioned mesh
- * must come consistently oriented for its pieces to agree.) Note: this VTK
- * 9.2's vtkGhostCellsGenerator links polydata partitions only when they carry
- * point global ids.
+ * must come consistently oriented for its pieces to agree.) In ParaView
+ * 5.11, RedistributeDataSet and Extract Surface provide no ghost cells even
+ * when asked: add a Ghost Cells Generator to such pipelines.
  *
  * Nothing is computed that the output does not need: no polygon normals or
  * topology unless cell normals, splitting or orientation ask for them, no

@@ -44,7 +44,7 @@
       <IntVectorProperty name="UseGlobalAmbient" label="Use Global Ambient" command="SetUseGlobalAmbient"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Use Global Ambient as the global ambient light G instead of the renderer's ambient (black in ParaView). Default: off.</Documentation>
+        <Documentation>Use Global Ambient as the global ambient light G instead of the renderer's Ambient, which ParaView leaves white (1, 1, 1). Default: off.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="GlobalAmbient" label="Global Ambient" command="SetGlobalAmbient"
         number_of_elements="3" default_values="0 0 0">

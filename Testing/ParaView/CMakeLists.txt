@@ -17,3 +17,43 @@ li_add_pvbatch_test(ImplicitNormals TestImplicitNormals.py)
 li_add_pvbatch_test(PhongLobe TestPhongLobe.py)
 li_add_pvbatch_test(PluginFilters TestPluginFilters.py)
 li_add_pvbatch_test(PhongSurface TestPhongSurface.py)
+
+# li_add_mpi_pvbatch_test(<name> <script> <ranks>...): mpiexec -np N pvbatch
+# <script> for each N, as ParaView.<name>.npN (label mpi). Skipped without mpiexec.
+find_program(LOCALILLUMINATION_MPIEXEC NAMES mpiexec)
+function(li_add_mpi_pvbatch_test name script)
+  if(NOT LOCALILLUMINATION_MPIEXEC)
+    message(STATUS "mpiexec not found: ParaView.${name} MPI tests skipped")
+    return()
+  endif()
+  foreach(ranks IN LISTS ARGN)
+    add_test(NAME ParaView.${name}.np${ranks}
+      COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_MPIEXEC} --allow-run-as-root --oversubscribe
+        -np ${ranks} ${LOCALILLUMINATION_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+    set_tests_properties(ParaView.${name}.np${ranks} PROPERTIES
+      ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images"
+      FIXTURES_REQUIRED Xvfb
+      LABELS "paraview;mpi"
+      PROCESSORS ${ranks}
+      TIMEOUT 120)
+  endforeach()
+endfunction()
+
+li_add_mpi_pvbatch_test(MPISurfaceNormals TestMPISurfaceNormals.py 1 2 4)
+li_add_mpi_pvbatch_test(MPIPhongSurface TestMPIPhongSurface.py 1 2 4)
+
+# The GUI smoke test: paraview --script=TestGuiSmoke.py --exit, whose exit
+# code is the script's status (os._exit). --dr: no user settings.
+find_program(LOCALILLUMINATION_PARAVIEW NAMES paraview)
+if(LOCALILLUMINATION_PARAVIEW)
+  add_test(NAME ParaView.GuiSmoke
+    COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_PARAVIEW} --dr
+      "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestGuiSmoke.py" --exit)
+  set_tests_properties(ParaView.GuiSmoke PROPERTIES
+    ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images"
+    FIXTURES_REQUIRED Xvfb
+    LABELS "paraview;gui"
+    TIMEOUT 120)
+else()
+  message(STATUS "paraview (GUI) not found: ParaView.GuiSmoke skipped")
+endif()

@@ -49,7 +49,7 @@ public:
 
   /**
    * Use GlobalAmbient instead of the renderer's Ambient as the global ambient
-   * light G. Default: off (the renderer's, which ParaView leaves black).
+   * light G. Default: off (the renderer's Ambient, which ParaView leaves white).
    */
   void SetUseGlobalAmbient(bool use);
 

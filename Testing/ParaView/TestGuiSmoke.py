@@ -1,0 +1,82 @@
+# paraview --script=TestGuiSmoke.py --exit: the GUI loads the plugin, applies
+# Surface Normals to a sphere, shows it as a "Phong Surface" lit by a spot
+# light added through the Light Inspector's proxy (the view's AdditionalLights,
+# as AddLight and the inspector's "Add Light" do), saves a screenshot and
+# compares it with Data/Baselines/ParaView_GuiSmoke.png. The GUI's exit code is
+# the test's status (os._exit, through li_testing.finish); the last line printed
+# is "all checks passed" or "N checks failed" for CTest's regular expressions.
+import os
+import sys
+
+# The GUI sends print() to its Python shell; CTest's log wants the terminal.
+sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
+try:  # the GUI runs the script without __file__, and an escaping exception exits 0
+    sys.path.insert(0, os.path.join(os.environ["LOCALILLUMINATION_SOURCE_DIR"], "Testing", "ParaView"))
+    import li_testing  # noqa: E402
+    from li_testing import check, finish  # noqa: E402
+except Exception as error:
+    print("FAIL: cannot import li_testing:", error)
+    sys.stdout.flush()
+    os._exit(1)
+
+from paraview.simple import *  # noqa: E402,F401,F403
+
+try:
+    LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
+    check("SurfaceNormals" in globals(), "the plugin's Surface Normals filter is defined after LoadPlugin")
+    out_dir = li_testing.OUTPUT_DIR
+    os.makedirs(out_dir, exist_ok=True)
+
+    sphere = Sphere(ThetaResolution=96, PhiResolution=48)
+    normals = SurfaceNormals(Input=sphere)
+    normals.Splitting = 0
+    normals.UpdatePipeline()
+    check(normals.GetDataInformation().GetNumberOfPoints() == 96 * 46 + 2,
+          "Surface Normals keeps the sphere's %d points" % (96 * 46 + 2))
+
+    view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = [300, 300]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.1, 0.1, 0.15]
+    view.UseLight = 0
+    view.CameraPosition = [0.0, 0.0, 3.0]
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraViewAngle = 30.0
+
+    spot = AddLight(view=view)
+    spot.Coords = "Scene"
+    spot.Type = "Positional"
+    spot.Position = [1.0, 1.0, 2.0]
+    spot.FocalPoint = [0.0, 0.0, 0.0]
+    spot.ConeAngle = 7.0
+    spot.SpotExponent = 2.0
+    spot.DiffuseColor = [1.0, 0.9, 0.7]
+    spot.SpecularColor = [1.0, 1.0, 1.0]
+    spot.AmbientColor = [0.15, 0.15, 0.2]
+    spot.Attenuation = [1.0, 0.05, 0.0]
+    check(len(view.AdditionalLights) == 1 and view.AdditionalLights[0] == spot,
+          "the spot light is the view's one AdditionalLights proxy (what the Light Inspector lists)")
+
+    display = Show(normals, view)
+    display.ColorArrayName = ["POINTS", ""]
+    display.Representation = "Phong Surface"
+    display.DiffuseColor = [0.3, 0.6, 0.9]
+    display.AmbientColor = [0.3, 0.6, 0.9]
+    display.Ambient = 1.0
+    display.Specular = 0.6
+    display.PhongShininess = 60.0
+    display.UseGlobalAmbient = 1  # off, G is the renderer's ambient: (1, 1, 1) here, not black
+    display.GlobalAmbient = [0.05, 0.05, 0.05]
+    check(display.Representation == "Phong Surface", "the display's representation is Phong Surface")
+
+    path = os.path.join(out_dir, "ParaView_GuiSmoke.actual.png")
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=[300, 300])
+    li_testing.compare_with_baseline(path, "ParaView_GuiSmoke")
+except Exception as error:  # an exception in a --script does not change the GUI's exit code
+    import traceback
+    traceback.print_exc()
+    check(False, "exception: %s" % error)
+finish()
