@@ -17,6 +17,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 output = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "demo.png")
 LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
 paraview.simple._DisableFirstRenderCameraReset()  # keep the camera set below
+import localillumination  # noqa: E402  (the plugin's Python module)
 
 bunny = LegacyVTKReader(FileNames=[os.path.join(here, "..", "Data", "Meshes", "bunny.vtk")])
 normals = SurfaceNormals(Input=bunny)  # Max weighting, splitting at 30 degrees
@@ -89,8 +90,8 @@ view.CameraViewUp = [0.0, 1.0, 0.0]
 view.CameraViewAngle = 30.0
 view.ResetCamera(False)
 GetActiveCamera().Dolly(1.3)
-reflection.EyePosition = view.CameraPosition
-reflection.EyeFocalPoint = view.CameraFocalPoint
+localillumination.UseViewLighting(reflection, view)  # the view's camera as the eye
+reflection.Lights = [spot]  # arrows for the spot light only
 
 
 def save(path):

@@ -11,6 +11,7 @@ paraview_add_plugin(LocalIllumination
     LocalIlluminationFilters.xml
     LocalIlluminationLights.xml
     LocalIlluminationRepresentations.xml
+  PYTHON_MODULES localillumination.py
   # ParaView's help pages of every proxy and property, from the XML's
   # <Documentation> (needs Qt5 Help, from Scripts/setup.sh).
   XML_DOCUMENTATION ON)

@@ -14,6 +14,15 @@ function(li_add_pvbatch_test name script)
 endfunction()
 
 li_add_pvbatch_test(ImplicitNormals TestImplicitNormals.py)
+
+# The same scripts run in pvpython (the client-side Python shell).
+find_program(LOCALILLUMINATION_PVPYTHON NAMES pvpython REQUIRED)
+add_test(NAME ParaView.PluginFilters.pvpython
+  COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_PVPYTHON} --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginFilters.py")
+set_tests_properties(ParaView.PluginFilters.pvpython PROPERTIES
+  ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  FIXTURES_REQUIRED Xvfb LABELS paraview TIMEOUT 300)
 li_add_pvbatch_test(PhongLobe TestPhongLobe.py)
 li_add_pvbatch_test(PluginFilters TestPluginFilters.py)
 li_add_pvbatch_test(PhongSurface TestPhongSurface.py)

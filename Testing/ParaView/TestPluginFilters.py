@@ -72,6 +72,17 @@ check(numpy.abs(numpy.array(out.PointData["RdotV_0"]) - numpy.sum(r * v, axis=1)
       "RdotV_0 = r.v")
 check("Normals" in out.PointData.keys(), "input arrays are kept")
 
+# The same through the view: localillumination.UseViewLighting takes the
+# view's lights and camera.
+import localillumination  # noqa: E402  (the plugin's Python module)
+view.CameraPosition = [0.0, 0.0, 100.0]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+viaView = localillumination.UseViewLighting(ReflectionVectors(Input=flat), view)
+viaView.UpdatePipeline()
+check(numpy.abs(numpy.array(fetch(viaView).PointData["RdotV_0"]) - numpy.array(out.PointData["RdotV_0"])).max()
+      < 1e-12, "UseViewLighting gives the view's lights and camera")
+
 # --- Phong Shading (CPU): kd Ld cos45 + ks Ls (r.v)^alpha -------------------
 light.DiffuseColor = [1.0, 0.5, 0.25]
 light.SpecularColor = [1.0, 1.0, 1.0]
