@@ -21,6 +21,7 @@ option(BUILD_SHARED_LIBS "Build shared libraries (as VTK and ParaView plugins ex
 option(LOCALILLUMINATION_BUILD_PLUGIN "Build the ParaView plugin (finds ParaView 5.11 and its VTK)" ON)
 option(LOCALILLUMINATION_BUILD_TESTING "Build the unit, render and ParaView tests" ON)
 option(LOCALILLUMINATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(LOCALILLUMINATION_SANITIZE "Build the project's code with AddressSanitizer and UndefinedBehaviorSanitizer (no recovery)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 include(LocalIlluminationWarnings)

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Scripts/sanitize.sh [BUILD_DIR]: build the core, the filters and their unit
+# tests with AddressSanitizer + UndefinedBehaviorSanitizer (no recovery; VTK
+# itself stays uninstrumented) and run them. Part of .ci/run. BUILD_DIR
+# defaults to ./build-sanitize; the machine set-up is Scripts/setup.sh's.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-"$here/build-sanitize"}
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATION_SANITIZE=ON \
+  -DLOCALILLUMINATION_BUILD_PLUGIN=OFF -DLOCALILLUMINATION_BUILD_BENCHMARKS=OFF \
+  -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >"$build.configure.log" 2>&1 ||
+  { cat "$build.configure.log"; exit 1; }
+tests=(Core/TestCore Filters/TestImplicitNormals Filters/TestPhongLobeSource Filters/TestPhongMapping
+  Filters/TestPhongShading Filters/TestReflectionVectors Filters/TestSurfaceNormals)
+cmake --build "$build" -j"$(nproc)" --target "${tests[@]##*/}"
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS="suppressions=$here/Testing/Support/lsan.supp"
+export OMPI_MCA_mca_base_component_disable_dlclose=1
+passed=0
+failed=0
+for t in "${tests[@]}"; do
+  leaks=1
+  # TestSurfaceNormals runs vtkGhostCellsGenerator, which starts OpenMPI; its
+  # dlopen'ed components leak a few bytes that cannot be attributed.
+  [ "${t##*/}" = TestSurfaceNormals ] && leaks=0
+  if ASAN_OPTIONS="detect_leaks=$leaks:abort_on_error=0" "$build/Testing/$t" --gtest_brief=1; then
+    passed=$((passed + 1))
+  else
+    echo "sanitize: ${t##*/} FAILED"
+    failed=$((failed + 1))
+  fi
+done
+echo "sanitize: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
