@@ -4,12 +4,15 @@
 #include "LightingInputs.h"
 
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 
 #include <algorithm>
@@ -65,6 +68,25 @@ int vtkLightingAlgorithm::FillInputPortInformation(int, vtkInformation* info)
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
+}
+
+vtkDataArray* vtkLightingAlgorithm::GetInputNormals(vtkDataSet* input, int& association)
+{
+  if (vtkDataArray* normals = this->GetInputArrayToProcess(0, input, association))
+  {
+    return normals;
+  }
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  const char* name = selection && selection->Has(vtkDataObject::FIELD_NAME())
+    ? selection->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  const bool namesAnArray = name && *name;
+  if (!namesAnArray && !(selection && selection->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE())))
+  {
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    return input->GetPointData()->GetNormals();
+  }
+  return nullptr;
 }
 
 void vtkLightingAlgorithm::PrintSelf(ostream& os, vtkIndent indent)

@@ -23,6 +23,8 @@
 #include "vtkPassInputTypeAlgorithm.h"
 
 class vtkCamera;
+class vtkDataArray;
+class vtkDataSet;
 class vtkLight;
 class vtkLightCollection;
 class vtkRenderer;
@@ -113,6 +115,14 @@ protected:
 
   /// Any vtkDataSet, or a vtkCompositeDataSet of them.
   int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /**
+   * The normals of `input`: input array 0 as selected with
+   * SetInputArrayToProcess. A selection that names no array (an empty name,
+   * which ParaView sends while the input has no data yet) means the default,
+   * the active point normals. Null when there are none.
+   */
+  vtkDataArray* GetInputNormals(vtkDataSet* input, int& association);
 
   vtkLightCollection* Lights = nullptr;
   vtkRenderer* Renderer = nullptr;

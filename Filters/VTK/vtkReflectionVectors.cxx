@@ -330,7 +330,7 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     li::vtk::detail::PointInputs inputs;
     std::string why;
     int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    vtkDataArray* normals = this->GetInputArrayToProcess(0, in, association);
+    vtkDataArray* normals = this->GetInputNormals(in, association);
     if (!li::vtk::detail::FetchPointInputs(normals, association, in, inputs, why))
     {
       vtkErrorMacro("Cannot compute reflection vectors: " << why);

@@ -180,7 +180,7 @@
         <InputArrayDomain attribute_type="point" name="input_normals" number_of_components="3" />
         <Documentation>Any dataset with point normals.</Documentation>
       </InputProperty>
-      <StringVectorProperty command="SetInputArrayToProcess" default_values="0" element_types="0 0 0 0 2" label="Normals" name="SelectInputNormals" number_of_elements="5">
+      <StringVectorProperty command="SetInputArrayToProcess" element_types="0 0 0 0 2" label="Normals" name="SelectInputNormals" number_of_elements="5">
         <ArrayListDomain attribute_type="Normals" input_domain_name="input_normals" name="array_list">
           <RequiredProperties>
             <Property function="Input" name="Input" />
@@ -263,7 +263,7 @@
         <InputArrayDomain attribute_type="point" name="input_normals" number_of_components="3" />
         <Documentation>Any dataset with point normals.</Documentation>
       </InputProperty>
-      <StringVectorProperty command="SetInputArrayToProcess" default_values="0" element_types="0 0 0 0 2" label="Normals" name="SelectInputNormals" number_of_elements="5">
+      <StringVectorProperty command="SetInputArrayToProcess" element_types="0 0 0 0 2" label="Normals" name="SelectInputNormals" number_of_elements="5">
         <ArrayListDomain attribute_type="Normals" input_domain_name="input_normals" name="array_list">
           <RequiredProperties>
             <Property function="Input" name="Input" />

@@ -469,3 +469,20 @@ TEST(ReflectionVectors, AddLightAndRemoveAllLights)
   EXPECT_EQ(out->GetPointData()->GetArray("NdotL_0"), nullptr);
   EXPECT_NE(out->GetPointData()->GetArray("Normals"), nullptr) << "input arrays are kept";
 }
+
+TEST(ReflectionVectors, ASelectionWithoutANameMeansTheActiveNormals)
+{
+  // ParaView sends an empty name while the input has no data yet.
+  vtkNew<vtkReflectionVectors> filter;
+  filter->AddLight(Distant(0, 0, 1));
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
+  vtkDataSet* out = Execute(filter, MakePoints({ glm::dvec3(0) }, { glm::dvec3(0, 0, 1) }));
+  ASSERT_NE(out->GetPointData()->GetArray("NdotL_0"), nullptr);
+  EXPECT_NEAR(out->GetPointData()->GetArray("NdotL_0")->GetTuple1(0), 1.0, 1e-12);
+  // A name the input does not have is an error, not a silent default.
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "NoSuchArray");
+  vtkSmartPointer<EventCounter> events = Watch(filter);
+  out = Execute(filter, MakePoints({ glm::dvec3(0) }, { glm::dvec3(0, 0, 1) }));
+  EXPECT_GE(events->Errors, 1);
+  EXPECT_EQ(out->GetPointData()->GetArray("NdotL_0"), nullptr);
+}

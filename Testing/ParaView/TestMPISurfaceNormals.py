@@ -1,7 +1,9 @@
 # mpiexec -np N pvbatch TestMPISurfaceNormals.py: Surface Normals on a mesh
 # that ParaView distributes (RedistributeDataSet -> Ghost Cells Generator ->
 # Extract Surface -> Surface Normals) equal, at every non-ghost point, the
-# serial result within 1e-5 degrees, on a 96x96 sphere and the Stanford bunny.
+# serial result within 1e-5 degrees, on a 96x96 sphere and the Stanford bunny;
+# Reflection Vectors, Phong Shading (CPU) and Implicit Normals equal their
+# serial results at every point.
 # ParaView's own Generate Surface Normals on the same pipelines is printed
 # beside ours (reported, not asserted), and the pipeline without Ghost Cells
 # Generator is printed too: RedistributeDataSet and Extract Surface do not
@@ -104,6 +106,53 @@ for name, mesh in (("sphere96x96", sphere.GetOutput()), ("bunny", bunny.GetOutpu
                 check(worst <= TOLERANCE, "%s: Surface Normals within %g degrees of serial (got %.3g at %d points)"
                       % (name, TOLERANCE, worst, over))
                 check(RANKS == 1 or ghost_cells > 0, "%s: the partitions have ghost cells on %d ranks" % (name, RANKS))
+
+# The other filters are pointwise: on the distributed sphere they must equal
+# the serial result at every non-ghost point.
+def fetch_array(proxy, array):
+    """{point coordinates: value} of a point array, non-ghost points only, gathered to rank 0."""
+    proxy.UpdatePipeline()
+    data = dsa.WrapDataObject(servermanager.Fetch(proxy))
+    found = data.PointData[array]
+    if isinstance(found, dsa.VTKNoneArray):
+        check(False, "%s: no point array %s (arrays: %s)" % (proxy.GetXMLLabel(), array, data.PointData.keys()))
+        return {}
+    ghosts = data.PointData["vtkGhostType"]
+    ghosts = numpy.zeros(data.GetNumberOfPoints()) if isinstance(ghosts, dsa.VTKNoneArray) else numpy.array(ghosts)
+    values = numpy.array(found, dtype=numpy.float64).reshape(data.GetNumberOfPoints(), -1)
+    points = numpy.array(data.Points, dtype=numpy.float64)
+    return {tuple(p): v for p, v, g in zip(points, values, ghosts) if g == 0}
+
+
+view = CreateRenderView()
+distant = AddLight(view=view)
+distant.Position = [1.0, 1.0, 2.0]
+spot = AddLight(view=view)
+spot.Type = "Positional"
+spot.Position = [0.0, 2.0, 2.0]
+spot.ConeAngle = 40.0
+spot.Attenuation = [1.0, 0.2, 0.0]
+reader = XMLPolyDataReader(FileName=[write_single_piece(sphere.GetOutput(), "sphere96x96")])
+serialNormals = SurfaceNormals(Input=reader, Splitting=0)
+distributedNormals = SurfaceNormals(
+    Input=ExtractSurface(Input=GhostCellsGenerator(Input=RedistributeDataSet(Input=reader))), Splitting=0)
+for label, make, arrays in (
+        ("Reflection Vectors", lambda i: ReflectionVectors(Input=i, Lights=[distant, spot], EyePosition=[0, 0, 5]),
+         ("Reflection_0", "NdotL_1", "RdotV_1")),
+        ("Phong Shading (CPU)", lambda i: PhongShadingCPU(Input=i, Lights=[distant, spot], EyePosition=[0, 0, 5],
+                                                          Specular=0.5), ("PhongColor",)),
+        ("Implicit Normals", lambda i: ImplicitNormals(Input=i, ImplicitFunction="Sphere"), ("Normals",))):
+    serialFilter, distributedFilter = make(serialNormals), make(distributedNormals)
+    for array in arrays:
+        serial, distributed = fetch_array(serialFilter, array), fetch_array(distributedFilter, array)
+        worst = max((float(numpy.abs(v - serial[p]).max()) for p, v in distributed.items() if p in serial),
+                    default=float("inf"))
+        print("np %d %s %s: %d points, max difference from serial %.3g" % (RANKS, label, array, len(distributed),
+                                                                            worst))
+        check(len(distributed) == len(serial) and all(p in serial for p in distributed),
+              "%s %s: every point once, matched to the serial result" % (label, array))
+        check(worst <= 1e-6, "%s %s: equal to the serial result (max difference %.3g)" % (label, array, worst))
+del view
 
 # Under MPI neither sys.exit nor os._exit ends pvbatch cleanly (mpiexec reports
 # an improper exit): with no view alive, end normally to pass, raise to fail.
