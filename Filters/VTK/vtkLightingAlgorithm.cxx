@@ -89,6 +89,29 @@ vtkDataArray* vtkLightingAlgorithm::GetInputNormals(vtkDataSet* input, int& asso
   return nullptr;
 }
 
+int vtkLightingAlgorithm::FinishExecution(bool ok,
+  bool aborted,
+  vtkIdType invalid,
+  const char* what)
+{
+  this->NumberOfInvalidPoints = invalid;
+  if (aborted)
+  {
+    return 1;
+  }
+  if (!ok)
+  {
+    return 0;
+  }
+  if (invalid > 0)
+  {
+    vtkWarningMacro(<< invalid << " points " << what
+                    << (this->ReportInvalid ? " and flagged in \"InvalidNormals\"." : "."));
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
 void vtkLightingAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

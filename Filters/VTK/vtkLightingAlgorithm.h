@@ -124,6 +124,14 @@ protected:
    */
   vtkDataArray* GetInputNormals(vtkDataSet* input, int& association);
 
+  /**
+   * The end of RequestData, shared by the subclasses: records `invalid` in
+   * NumberOfInvalidPoints and, unless the run was aborted or failed, warns
+   * "<invalid> points <what>" (and where they are flagged) and reports
+   * progress 1. Returns RequestData's status: 0 when not `ok`, else 1.
+   */
+  int FinishExecution(bool ok, bool aborted, vtkIdType invalid, const char* what);
+
   vtkLightCollection* Lights = nullptr;
   vtkRenderer* Renderer = nullptr;
   vtkCamera* Camera = nullptr;

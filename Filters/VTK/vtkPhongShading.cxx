@@ -270,24 +270,11 @@ int vtkPhongShading::RequestData(vtkInformation*,
     return true;
   };
   const bool ok = li::vtk::detail::ForEachDataSet(input, output, process);
-  this->NumberOfInvalidPoints = invalidTotal;
-  if (aborted)
-  {
-    return 1;
-  }
-  if (!ok)
-  {
-    return 0;
-  }
-  if (invalidTotal > 0)
-  {
-    vtkWarningMacro(<< invalidTotal
-                    << " points have a zero or non-finite normal, non-finite coordinates or lie at "
-                       "the eye; they were shaded black"
-                    << (this->ReportInvalid ? " and flagged in \"InvalidNormals\"." : "."));
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  return this->FinishExecution(ok,
+    aborted,
+    invalidTotal,
+    "have a zero or non-finite normal, non-finite coordinates or lie at the eye; they were shaded "
+    "black");
 }
 
 void vtkPhongShading::PrintSelf(ostream& os, vtkIndent indent)

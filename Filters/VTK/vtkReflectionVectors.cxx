@@ -417,24 +417,11 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     return true;
   };
   const bool ok = li::vtk::detail::ForEachDataSet(input, output, process);
-  this->NumberOfInvalidPoints = invalidTotal;
-  if (aborted)
-  {
-    return 1;
-  }
-  if (!ok)
-  {
-    return 0;
-  }
-  if (invalidTotal > 0)
-  {
-    vtkWarningMacro(<< invalidTotal
-                    << " points have a zero or non-finite normal or non-finite coordinates; their "
-                       "reflection vectors and cosines were set to 0"
-                    << (this->ReportInvalid ? " and flagged in \"InvalidNormals\"." : "."));
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  return this->FinishExecution(ok,
+    aborted,
+    invalidTotal,
+    "have a zero or non-finite normal or non-finite coordinates; their reflection vectors and "
+    "cosines were set to 0");
 }
 
 void vtkReflectionVectors::PrintSelf(ostream& os, vtkIndent indent)
