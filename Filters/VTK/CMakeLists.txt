@@ -13,7 +13,7 @@ vtk_module_add_module(LocalIllumination::Filters
   CLASSES ${classes}
   HEADERS PhongMapping.h
   SOURCES PhongMapping.cxx LightingInputs.cxx
-  PRIVATE_HEADERS LightingInputs.h)
+  PRIVATE_HEADERS LightingInputs.h NormalsOutput.h)
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})
 # vtkReflectionVectors' normalization loop vectorizes only when sqrt need not set errno.

@@ -169,6 +169,13 @@ bool FetchPointInputs(vtkDataArray* normals,
       "\" has " + std::to_string(normals->GetNumberOfComponents()) + " components, not 3";
     return false;
   }
+  if (normals && normals->GetNumberOfTuples() != n)
+  {
+    error = "the normals array \"" + std::string(normals->GetName() ? normals->GetName() : "") +
+      "\" has " + std::to_string(normals->GetNumberOfTuples()) + " tuples, the input has " +
+      std::to_string(n) + " points";
+    return false;
+  }
   if (!normals)
   {
     out.normals = vtkSmartPointer<vtkFloatArray>::New();

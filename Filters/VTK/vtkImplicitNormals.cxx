@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImplicitNormals.h"
 
+#include "NormalsOutput.h"
+
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -147,7 +149,7 @@ int vtkImplicitNormals::RequestData(vtkInformation*,
     return 1;
   }
   normals->SetName("Normals");
-  output->GetPointData()->SetNormals(normals);
+  li::vtk::detail::SetNormalsKeepingPrevious(output->GetPointData(), normals);
   if (mask)
   {
     output->GetPointData()->AddArray(mask);

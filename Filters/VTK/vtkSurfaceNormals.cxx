@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSurfaceNormals.h"
 
+#include "NormalsOutput.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
@@ -615,7 +617,7 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
 
   if (pointNormals)
   {
-    outPD->SetNormals(pointNormals);
+    li::vtk::detail::SetNormalsKeepingPrevious(outPD, pointNormals);
     if (pointMask)
     {
       outPD->AddArray(pointMask);
@@ -623,7 +625,7 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   }
   if (cellNormals)
   {
-    outCD->SetNormals(cellNormals);
+    li::vtk::detail::SetNormalsKeepingPrevious(outCD, cellNormals);
     if (cellMask)
     {
       outCD->AddArray(cellMask);

@@ -7,15 +7,19 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkLightingMapPass.h"
 #include "vtkMatrix4x4.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
 #include <sstream>
 
 namespace li
@@ -743,6 +747,49 @@ bool PhongMapperCore::SetUniforms(const void* primitive, vtkShaderProgram* progr
   }
   this->Generator.SetUniforms(program, s);
   return true;
+}
+
+std::string CheckRenderInput(vtkPolyData* input)
+{
+  if (!input)
+  {
+    return {};
+  }
+  vtkDataArray* normals = input->GetPointData()->GetNormals();
+  if (!normals)
+  {
+    return {};
+  }
+  const std::string name = normals->GetName() ? normals->GetName() : "";
+  if (normals->GetNumberOfComponents() != 3)
+  {
+    return "the point normals \"" + name + "\" have " +
+      std::to_string(normals->GetNumberOfComponents()) + " components, not 3; nothing drawn";
+  }
+  if (normals->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    return "the point normals \"" + name + "\" has " +
+      std::to_string(normals->GetNumberOfTuples()) + " tuples, the input has " +
+      std::to_string(input->GetNumberOfPoints()) + " points; nothing drawn";
+  }
+  return {};
+}
+
+bool HasInfiniteBounds(vtkPolyData* input)
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return false;
+  }
+  const double* b = input->GetBounds();
+  for (int i = 0; i < 6; ++i)
+  {
+    if (!std::isfinite(b[i]))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 } // namespace vtk

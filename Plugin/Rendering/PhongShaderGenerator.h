@@ -42,6 +42,7 @@
 #include <vector>
 
 class vtkActor;
+class vtkPolyData;
 class vtkRenderer;
 class vtkShaderProgram;
 
@@ -150,6 +151,18 @@ bool IsLitByVtk(vtkActor* actor,
   bool drawingTubesOrSpheres);
 
 /// Rebuild count and last sources, shared by all helpers of a composite mapper.
+/**
+ * What a mapper must not draw: a point-normals array with fewer or more
+ * tuples than the points (VTK would read past its end), or with other than 3
+ * components. Returns the problem, naming the array, or an empty string.
+ */
+std::string CheckRenderInput(vtkPolyData* input);
+
+/// True when the bounds of `input` are not finite (an Inf coordinate; VTK's
+/// bounds skip NaN). VTK's automatic VBO shift and scale then misplace every
+/// vertex, so the mappers disable it for such inputs.
+bool HasInfiniteBounds(vtkPolyData* input);
+
 struct PhongStatistics
 {
   int RebuildCount = 0;
@@ -157,6 +170,7 @@ struct PhongStatistics
   std::string LastVertexSource;
   std::string LastSignature;
   std::string LastError;
+  std::string LastInputError; ///< of CheckRenderInput, reported once
 };
 
 /**

@@ -8,9 +8,12 @@
 #include "vtk_glew.h"
 
 #include "vtkActor.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkCompositeMapperHelper2.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -135,6 +138,45 @@ vtkCompositeMapperHelper2* vtkCompositePhongMapper::CreateHelper()
   vtkCompositePhongMapperHelper* helper = vtkCompositePhongMapperHelper::New();
   helper->Share(this->Settings, this->Statistics);
   return helper;
+}
+
+void vtkCompositePhongMapper::Render(vtkRenderer* ren, vtkActor* act)
+{
+  std::string problem;
+  bool infinite = false;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0)))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal() && problem.empty(); it->GoToNextItem())
+    {
+      auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+      const std::string p = li::vtk::CheckRenderInput(poly);
+      if (!p.empty())
+      {
+        problem = "block " + std::to_string(it->GetCurrentFlatIndex()) + ": " + p;
+      }
+      infinite = infinite || li::vtk::HasInfiniteBounds(poly);
+    }
+  }
+  if (problem != this->Statistics->LastInputError)
+  {
+    this->Statistics->LastInputError = problem;
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< problem);
+    }
+  }
+  if (!problem.empty())
+  {
+    return;
+  }
+  if (infinite &&
+    this->GetVBOShiftScaleMethod() != vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE)
+  {
+    this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  }
+  this->Superclass::Render(ren, act);
 }
 
 // --- settings -------------------------------------------------------------

@@ -131,6 +131,9 @@ protected:
 
   /// A Phong mapper helper sharing this mapper's settings and statistics.
   vtkCompositeMapperHelper2* CreateHelper() override;
+  /// Draws nothing, with one error naming the block, when a block's point
+  /// normals have the wrong size (see vtkPhongMapper::RenderPiece).
+  void Render(vtkRenderer* ren, vtkActor* act) override;
 
   std::shared_ptr<li::vtk::PhongSettings> Settings;
   std::shared_ptr<li::vtk::PhongStatistics> Statistics;

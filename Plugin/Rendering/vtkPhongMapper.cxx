@@ -6,6 +6,7 @@
 #include "vtkActor.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -115,6 +116,11 @@ bool vtkPhongMapper::GetSpecialization() const
   return this->Core->Settings->Specialize;
 }
 
+int vtkPhongMapper::GetMaximumNumberOfLights()
+{
+  return li::vtk::PhongShaderGenerator::MaximumNumberOfLights;
+}
+
 int vtkPhongMapper::GetShaderRebuildCount() const
 {
   return this->Core->Statistics->RebuildCount;
@@ -136,6 +142,30 @@ std::string vtkPhongMapper::GetShaderSignature() const
 }
 
 // --- overrides --------------------------------------------------------------
+
+void vtkPhongMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
+{
+  vtkPolyData* input = this->GetInput();
+  const std::string problem = li::vtk::CheckRenderInput(input);
+  if (problem != this->Core->Statistics->LastInputError)
+  {
+    this->Core->Statistics->LastInputError = problem;
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< problem);
+    }
+  }
+  if (!problem.empty())
+  {
+    return;
+  }
+  if (li::vtk::HasInfiniteBounds(input) &&
+    this->GetVBOShiftScaleMethod() != vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE)
+  {
+    this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  }
+  this->Superclass::RenderPiece(ren, act);
+}
 
 bool vtkPhongMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
   vtkRenderer* ren,

@@ -148,6 +148,11 @@ public:
   void SpecializationOff() { this->SetSpecialization(false); }
   ///@}
 
+  /// The most direct (distant, point, spot) lights a shader evaluates, 64:
+  /// further lights are ignored with one error message. The all-features
+  /// shader's uniform arrays have this size (448 uniform vectors).
+  static int GetMaximumNumberOfLights();
+
   /// How many times shader sources were generated (every primitive type).
   int GetShaderRebuildCount() const;
   /// The fragment shader source generated last (empty before the first render).
@@ -162,6 +167,9 @@ protected:
   vtkPhongMapper();
   ~vtkPhongMapper() override;
 
+  /// Draws nothing, with one error, for point normals of the wrong size;
+  /// disables VTK's VBO shift and scale for an input with Inf coordinates.
+  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
     vtkRenderer* ren,

@@ -33,3 +33,9 @@ li_add_gtest(TestPhongLobeSource
   SOURCES TestPhongLobeSource.cxx
   LIBRARIES LocalIllumination::Filters
   LABELS filters)
+
+li_add_gtest(TestBadInput
+  SOURCES TestBadInput.cxx
+  LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore
+    VTK::CommonDataModel
+  LABELS filters)

@@ -10,15 +10,18 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCompositePhongMapper.h"
+#include "vtkFloatArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPhongMapper.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -31,6 +34,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -125,6 +129,7 @@ struct Scene
   double endPhi = 180;      ///< < 180: an open cap around +z
   double redScale = 1.0;
   double cameraAzimuth = 0, cameraElevation = 0;
+  std::function<void(vtkPolyData*)> edit; ///< changes the input (bad-input tests)
 };
 
 /// A scene set up for rendering; keeps the pipeline alive.
@@ -146,6 +151,10 @@ struct Rig
       {
         normals->SetTuple3(i, 0, 0, 0);
       }
+    }
+    if (s.edit)
+    {
+      s.edit(sphere);
     }
     if (s.composite)
     {
@@ -521,6 +530,241 @@ TEST(PhongMapper, InvalidLightIsReportedOnceAndIgnored)
   for (int c = 0; c < 3; ++c)
   {
     EXPECT_NEAR(centre[c], s.ambient * s.color[c], 1.0 / 255.0) << "channel " << c;
+  }
+}
+
+// --- the bad-input contract (README, "Bad input") --------------------------
+
+/// Renders `s` through vtkPhongMapper and returns the image and the mapper's
+/// error messages.
+OIIO::ImageBuf RenderWatched(const Scene& s, std::vector<std::string>& errors, int frames = 1)
+{
+  Rig rig(s);
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&errors);
+  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+    { static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call)); });
+  rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
+  rig.phong->AddObserver(vtkCommand::WarningEvent, observer);
+  OIIO::ImageBuf image;
+  for (int frame = 0; frame < frames; ++frame)
+  {
+    image = rig.Render();
+  }
+  return image;
+}
+
+std::string Joined(const std::vector<std::string>& messages)
+{
+  std::string all;
+  for (const std::string& m : messages)
+  {
+    all += m + "\n";
+  }
+  return all;
+}
+
+/// Number of pixels whose channels differ by more than 1/255.
+int DifferentPixels(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b)
+{
+  int count = 0;
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = 0; x < Size; ++x)
+    {
+      float p[3], q[3];
+      a.getpixel(x, y, p, 3);
+      b.getpixel(x, y, q, 3);
+      count += std::abs(p[0] - q[0]) > 1.5f / 255 || std::abs(p[1] - q[1]) > 1.5f / 255 ||
+        std::abs(p[2] - q[2]) > 1.5f / 255;
+    }
+  }
+  return count;
+}
+
+void ExpectCentre(const OIIO::ImageBuf& image, const double expected[3], const char* what)
+{
+  float pixel[3];
+  image.getpixel(Size / 2, Size / 2, pixel, 3);
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(pixel[c], expected[c], 1.0 / 255.0) << what << ", channel " << c;
+  }
+}
+
+TEST(PhongMapperBadInput, EmptyData)
+{
+  Scene s = MixedScene();
+  s.edit = [](vtkPolyData* poly) { poly->Initialize(); };
+  std::vector<std::string> errors;
+  const OIIO::ImageBuf image = RenderWatched(s, errors);
+  EXPECT_TRUE(errors.empty()) << Joined(errors);
+  const double background[3] = { 0.1, 0.1, 0.15 };
+  ExpectCentre(image, background, "the background");
+}
+
+TEST(PhongMapperBadInput, NoPolygons)
+{
+  // Lines only: drawn (VTK lights lines with its own code), no error.
+  Scene s = MixedScene();
+  s.edit = [](vtkPolyData* poly)
+  {
+    vtkNew<vtkCellArray> lines;
+    for (vtkIdType i = 0; i + 1 < poly->GetNumberOfPoints(); i += 2)
+    {
+      lines->InsertNextCell({ i, i + 1 });
+    }
+    poly->SetPolys(nullptr);
+    poly->SetLines(lines);
+  };
+  std::vector<std::string> errors;
+  const OIIO::ImageBuf image = RenderWatched(s, errors);
+  EXPECT_TRUE(errors.empty()) << Joined(errors);
+  Scene clean = MixedScene();
+  EXPECT_GT(DifferentPixels(image, Render(clean)), Size * Size / 10) << "lines, not the sphere";
+}
+
+TEST(PhongMapperBadInput, NaNAndInfCoordinates)
+{
+  // The triangles of a NaN or Inf point are dropped by the rasterizer; the
+  // rest of the sphere is unchanged.
+  Scene s = MixedScene();
+  s.edit = [](vtkPolyData* poly)
+  {
+    poly->GetPoints()->SetPoint(2000, std::nan(""), 0, 0);
+    poly->GetPoints()->SetPoint(2500, 0, HUGE_VAL, 0);
+  };
+  std::vector<std::string> errors;
+  const OIIO::ImageBuf image = RenderWatched(s, errors);
+  EXPECT_TRUE(errors.empty()) << Joined(errors);
+  const int changed = DifferentPixels(image, Render(MixedScene()));
+  EXPECT_LT(changed, Size * Size / 100) << "only the bad points' triangles may change";
+}
+
+TEST(PhongMapperBadInput, NaNNormalsGiveTheAmbientTerm)
+{
+  // A NaN normal is treated as a zero one: only ka (G + sum La) remains.
+  Scene s = MixedScene(); // its ambient-only light has La = (0.1, 0.05, 0)
+  s.edit = [](vtkPolyData* poly)
+  {
+    vtkDataArray* normals = poly->GetPointData()->GetNormals();
+    for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i)
+    {
+      normals->SetTuple3(i, std::nan(""), 0, 1);
+    }
+  };
+  s.ambient = 0.4;
+  s.globalAmbient[0] = s.globalAmbient[1] = s.globalAmbient[2] = 0.5;
+  std::vector<std::string> errors;
+  const OIIO::ImageBuf image = RenderWatched(s, errors);
+  EXPECT_TRUE(errors.empty()) << Joined(errors);
+  const double ambientLight[3] = { 0.6, 0.55, 0.5 };
+  double expected[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    expected[c] = s.ambient * s.color[c] * ambientLight[c];
+  }
+  ExpectCentre(image, expected, "ka (G + sum La)");
+}
+
+TEST(PhongMapperBadInput, MissingNormalsUseFacetNormals)
+{
+  // Without point normals VTK's shader takes each fragment's facet normal;
+  // the lighting is ours and close to the smooth sphere's.
+  Scene s = MixedScene();
+  s.edit = [](vtkPolyData* poly) { poly->GetPointData()->SetNormals(nullptr); };
+  std::vector<std::string> errors;
+  const OIIO::ImageBuf image = RenderWatched(s, errors);
+  EXPECT_TRUE(errors.empty()) << Joined(errors);
+  const int changed = DifferentPixels(image, Render(MixedScene()));
+  EXPECT_GT(changed, 0) << "facets must show";
+  EXPECT_LT(changed, Size * Size / 4);
+}
+
+TEST(PhongMapperBadInput, NormalsShorterThanThePointsAreAnError)
+{
+  Scene s = MixedScene();
+  s.edit = [](vtkPolyData* poly)
+  {
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Short");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(5);
+    normals->Fill(1.0);
+    poly->GetPointData()->SetNormals(normals);
+  };
+  std::vector<std::string> errors;
+  const OIIO::ImageBuf image = RenderWatched(s, errors, 3);
+  ASSERT_EQ(errors.size(), 1u) << Joined(errors);
+  EXPECT_NE(errors[0].find("\"Short\" has 5 tuples"), std::string::npos) << errors[0];
+  const double background[3] = { 0.1, 0.1, 0.15 };
+  ExpectCentre(image, background, "nothing drawn");
+}
+
+TEST(PhongMapperBadInput, NoLightsGiveGlobalAmbient)
+{
+  Scene s = MixedScene();
+  s.lights.clear();
+  s.globalAmbient[0] = 1.0;
+  s.globalAmbient[1] = 0.5;
+  s.globalAmbient[2] = 0.25;
+  std::vector<std::string> errors;
+  const OIIO::ImageBuf image = RenderWatched(s, errors);
+  EXPECT_TRUE(errors.empty()) << Joined(errors);
+  double expected[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    expected[c] = s.ambient * s.color[c] * s.globalAmbient[c];
+  }
+  ExpectCentre(image, expected, "ka G");
+}
+
+TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
+{
+  // Beyond vtkPhongMapper::GetMaximumNumberOfLights() direct lights the
+  // mapper says so once and renders the first ones; the shader compiles in
+  // both the specialized and the all-features form.
+  const int cap = vtkPhongMapper::GetMaximumNumberOfLights();
+  std::vector<vtkSmartPointer<vtkLight>> lights;
+  for (int i = 0; i < 1000; ++i)
+  {
+    const double a = 0.37 * i;
+    auto light = i % 3 == 0 ? Distant(std::cos(a), std::sin(a), 1, 0.002, 0.002, 0.002)
+                            : Point(2 * std::cos(a), 2 * std::sin(a), 2, 0.004, 0.003, 0.002);
+    if (i % 3 == 2)
+    {
+      light->SetConeAngle(30);
+    }
+    lights.push_back(light);
+  }
+  for (bool specialize : { true, false })
+  {
+    SCOPED_TRACE(specialize ? "specialized" : "all features");
+    Scene s = MixedScene();
+    s.lights = lights;
+    std::vector<std::string> errors;
+    Rig rig(s);
+    rig.phong->SetSpecialization(specialize);
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetClientData(&errors);
+    observer->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* call) {
+        static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call));
+      });
+    rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
+    OIIO::ImageBuf image = rig.Render();
+    image = rig.Render();
+    ASSERT_EQ(errors.size(), 1u) << Joined(errors);
+    const std::string expected =
+      std::to_string(1000 - cap) + " lights beyond the maximum of " + std::to_string(cap);
+    EXPECT_NE(errors[0].find(expected), std::string::npos) << errors[0];
+
+    Scene first = s;
+    first.lights.assign(lights.begin(), lights.begin() + cap);
+    Rig reference(first);
+    reference.phong->SetSpecialization(specialize);
+    EXPECT_EQ(DifferentPixels(image, reference.Render()), 0)
+      << "the image must be that of the first " << cap << " lights";
   }
 }
 

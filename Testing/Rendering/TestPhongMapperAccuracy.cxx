@@ -87,6 +87,15 @@ TEST(PhongMapperAccuracy, ShininessZeroIsPowZeroZeroEqualsOne)
   ExpectAccurate(s, "distant, shininess 0");
 }
 
+TEST(PhongMapperAccuracy, ShininessAMillion)
+{
+  // The highlight shrinks below a pixel; pow neither overflows nor gives NaN.
+  AccuracyScene s = AccuracyScene::Distant();
+  s.shininess = 1e6;
+  s.ks = 0.9;
+  ExpectAccurate(s, "distant, shininess 1e6");
+}
+
 TEST(PhongMapperAccuracy, MixedAllFeaturesShader)
 {
   AccuracyScene s = AccuracyScene::Mixed();

@@ -34,6 +34,10 @@ function(li_add_gtest target)
     PROPERTIES ${properties})
 endfunction()
 
+# --- Header-only helpers of the filter tests (FilterEvents.h) -------------
+add_library(LocalIlluminationTestHeaders INTERFACE)
+target_include_directories(LocalIlluminationTestHeaders INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+
 # --- Image comparison against baselines in Data/Baselines ----------------
 find_package(LocalIlluminationOpenImageIO REQUIRED)
 add_library(LocalIlluminationTesting STATIC
