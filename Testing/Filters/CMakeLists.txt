@@ -39,3 +39,8 @@ li_add_gtest(TestBadInput
   LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore
     VTK::CommonDataModel
   LABELS filters)
+
+li_add_gtest(TestDeterminism
+  SOURCES TestDeterminism.cxx
+  LIBRARIES LocalIllumination::Filters VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
+  LABELS filters)
