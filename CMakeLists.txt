@@ -22,6 +22,13 @@ option(LOCALILLUMINATION_BUILD_PLUGIN "Build the ParaView plugin (finds ParaView
 option(LOCALILLUMINATION_BUILD_TESTING "Build the unit, render and ParaView tests" ON)
 option(LOCALILLUMINATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(LOCALILLUMINATION_SANITIZE "Build the project's code with AddressSanitizer and UndefinedBehaviorSanitizer (no recovery)" OFF)
+option(LOCALILLUMINATION_FUZZ "Build the libFuzzer targets of Testing/Fuzz (Clang; implies LOCALILLUMINATION_SANITIZE)" OFF)
+if(LOCALILLUMINATION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LOCALILLUMINATION_FUZZ needs Clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(LOCALILLUMINATION_SANITIZE ON CACHE BOOL "" FORCE)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 include(LocalIlluminationWarnings)

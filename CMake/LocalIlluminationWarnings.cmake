@@ -12,3 +12,7 @@ if(LOCALILLUMINATION_SANITIZE)
   add_compile_options(${_li_sanitize})
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Coverage instrumentation for libFuzzer on the project's own code.
+if(LOCALILLUMINATION_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Scripts/benchmark.sh [BUILD_DIR]: set up a fresh machine, build, and run the
-# benchmarks, each writing its table (and plot) into Testing/Benchmarks/. The
-# surface-normals one (ours against VTK, VTK-m, Open3D and a plain loop; writes
-# SurfaceNormals.{md,csv,png}) took 6m39s on 2 cores. Timings are only as good
-# as the machine is idle. BUILD_DIR defaults to ./build.
+# Scripts/benchmark.sh [BUILD_DIR]: set up a fresh machine, build, run every
+# benchmark (normals, reflection vectors, CPU Phong, rendering), each writing
+# its table (and plot) into Testing/Benchmarks/, and write the one report
+# Testing/Benchmarks/REPORT.md (targets, peers' ratios, time-against-error
+# plots, machine). The surface-normals benchmark (ours against VTK, VTK-m,
+# Open3D and a plain loop) takes about 5 minutes on 2 cores, the whole script
+# about 10. Timings are only as good as the machine is idle. BUILD_DIR
+# defaults to ./build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
@@ -32,8 +35,8 @@ echo "benchmark: $out.md, $out.csv, $out.png"
 # kernels, not first-touch faults of each run's fresh output arrays, are timed.
 GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967295:glibc.malloc.trim_threshold=17179869184 \
   "$build/Testing/Benchmarks/BenchReflectionVectors" \
-  --benchmark_out="$build/ReflectionVectors.json" --benchmark_out_format=json
-/usr/bin/python3 "$here/Testing/Benchmarks/BenchmarkTable.py" "$build/ReflectionVectors.json" \
+  --benchmark_out="$here/Testing/Benchmarks/ReflectionVectors.json" --benchmark_out_format=json
+/usr/bin/python3 "$here/Testing/Benchmarks/BenchmarkTable.py" "$here/Testing/Benchmarks/ReflectionVectors.json" \
   "$here/Testing/Benchmarks/ReflectionVectors.md" "Reflection vectors and CPU Phong" "bash Scripts/benchmark.sh"
 
 # The Phong mapper against VTK's default mapper (llvmpipe under Xvfb).
@@ -41,4 +44,5 @@ xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMap
   --out "$here/Testing/Benchmarks/PhongMapper"
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotPhongMapper.py" "$here/Testing/Benchmarks/PhongMapper.csv" \
   "$here/Testing/Benchmarks/PhongMapper.png"
-echo "benchmark: Testing/Benchmarks/{SurfaceNormals,ReflectionVectors,PhongMapper}.md"
+/usr/bin/python3 "$here/Testing/Benchmarks/Report.py" "$here/Testing/Benchmarks" "bash Scripts/benchmark.sh"
+echo "benchmark: Testing/Benchmarks/REPORT.md (and {SurfaceNormals,ReflectionVectors,PhongMapper}.md)"

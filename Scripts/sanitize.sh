@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Scripts/sanitize.sh [BUILD_DIR]: build the core, the filters and their unit
-# tests with AddressSanitizer + UndefinedBehaviorSanitizer (no recovery; VTK
-# itself stays uninstrumented) and run them. Part of .ci/run. BUILD_DIR
-# defaults to ./build-sanitize; the machine set-up is Scripts/setup.sh's.
+# Scripts/sanitize.sh [BUILD_DIR]: build the core, the filters, the mappers
+# and their unit, stress and render tests with AddressSanitizer +
+# UndefinedBehaviorSanitizer (no recovery; VTK, ParaView and Mesa stay
+# uninstrumented) and run them, the render tests under their own Xvfb. Part
+# of .ci/run. BUILD_DIR defaults to ./build-sanitize; the machine set-up is
+# Scripts/setup.sh's.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build-sanitize"}
@@ -11,8 +13,14 @@ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATI
   -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
 tests=(Core/TestCore Filters/TestImplicitNormals Filters/TestPhongLobeSource Filters/TestPhongMapping
-  Filters/TestPhongShading Filters/TestReflectionVectors Filters/TestSurfaceNormals)
-cmake --build "$build" -j"$(nproc)" --target "${tests[@]##*/}"
+  Filters/TestPhongShading Filters/TestReflectionVectors Filters/TestSurfaceNormals
+  Filters/TestBadInput Filters/TestDeterminism)
+# Render tests: leak checks off (Mesa's llvmpipe keeps its JIT and screen
+# caches until exit, uninstrumented, so their leaks cannot be attributed).
+render=(Rendering/TestImageCompare Rendering/TestStockRendering Rendering/TestPhongMapper
+  Rendering/TestPhongMapperAccuracy)
+all=("${tests[@]}" "${render[@]}")
+cmake --build "$build" -j"$(nproc)" --target "${all[@]##*/}"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS="suppressions=$here/Testing/Support/lsan.supp"
 export OMPI_MCA_mca_base_component_disable_dlclose=1
@@ -24,6 +32,15 @@ for t in "${tests[@]}"; do
   # dlopen'ed components leak a few bytes that cannot be attributed.
   [ "${t##*/}" = TestSurfaceNormals ] && leaks=0
   if ASAN_OPTIONS="detect_leaks=$leaks:abort_on_error=0" "$build/Testing/$t" --gtest_brief=1; then
+    passed=$((passed + 1))
+  else
+    echo "sanitize: ${t##*/} FAILED"
+    failed=$((failed + 1))
+  fi
+done
+for t in "${render[@]}"; do
+  if ASAN_OPTIONS="detect_leaks=0:abort_on_error=0" xvfb-run -a -s "-screen 0 1280x1024x24" \
+    "$build/Testing/$t" --gtest_brief=1; then
     passed=$((passed + 1))
   else
     echo "sanitize: ${t##*/} FAILED"

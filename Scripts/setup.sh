@@ -7,7 +7,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
 
 packages=(
-  build-essential cmake clang-format
+  build-essential cmake clang-format clang libclang-rt-14-dev
   paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
   qtbase5-dev qttools5-dev qttools5-dev-tools qtxmlpatterns5-dev-tools
   libglm-dev libopenimageio-dev openimageio-tools

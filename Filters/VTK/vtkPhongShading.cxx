@@ -23,6 +23,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkPhongShading);
 
@@ -123,14 +124,17 @@ vtkIdType ShadingKernel(vtkAlgorithm* self,
       point.normal = glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
       point.toEye = scene.parallel ? scene.toEye : scene.eye - point.position;
       const li::ShadeResult<double> result = li::PhongShading(point, material, lights, options);
-      const bool ok = result.status == li::Status::Ok;
+      // An unclamped colour beyond float's range would be Inf in PhongColor.
+      const bool ok = result.status == li::Status::Ok &&
+        li::MaxAbs(result.color) <= static_cast<double>(std::numeric_limits<float>::max());
       localInvalid += ok ? 0 : 1;
+      const glm::dvec3 shaded = ok ? result.color : glm::dvec3(0.0);
       for (int c = 0; c < 3; ++c)
       {
-        color[3 * i + c] = static_cast<float>(result.color[c]);
+        color[3 * i + c] = static_cast<float>(shaded[c]);
         if (rgb)
         {
-          const double s = std::min(1.0, std::max(0.0, result.color[c]));
+          const double s = std::min(1.0, std::max(0.0, shaded[c]));
           rgb[3 * i + c] = static_cast<unsigned char>(std::lround(255.0 * s));
         }
       }
@@ -273,7 +277,8 @@ int vtkPhongShading::RequestData(vtkInformation*,
   return this->FinishExecution(ok,
     aborted,
     invalidTotal,
-    "have a zero or non-finite normal, non-finite coordinates or lie at the eye; they were shaded "
+    "have a zero or non-finite normal, non-finite coordinates, lie at the eye or have a colour "
+    "beyond float's range (from lights or a material far beyond a scene's); they were shaded "
     "black");
 }
 

@@ -293,6 +293,30 @@ TEST(PhongShading, PointAtThePointLightGetsOnlyAmbient)
   EXPECT_TRUE(ColorNear(r.color, dvec3(0.25)));
 }
 
+TEST(PhongShading, OverflowIsReportedNotNaN)
+{
+  // Found by FuzzPhongShading: valid but extreme values (finite, non-negative)
+  // make ks Ls = Inf, and Inf times a zero specular factor is NaN. The sum is
+  // reported as Status::Overflow and the colour is black, clamped or not.
+  const double big = std::numeric_limits<double>::max();
+  Light light = Distant(dvec3(0, 0, 1), dvec3(1), dvec3(1e20, 1, big));
+  ASSERT_TRUE(li::ValidateLight(light).Ok());
+  const Material m = MakeMaterial(dvec3(0), dvec3(0.5), dvec3(big, 1, 1e20), 50);
+  ASSERT_TRUE(li::ValidateMaterial(m).Ok());
+  // The eye is opposite the reflected vector: the specular factor is 0.
+  const li::SurfacePoint<double> p{ dvec3(0), dvec3(0, 0, 1), dvec3(1, 0, -0.1) };
+  for (bool clamp : { true, false })
+  {
+    Options options;
+    options.clamp = clamp;
+    const std::vector<Light> lights{ light };
+    const li::ShadeResult<double> r =
+      li::PhongShading(p, m, li::Span<const Light>(lights), options);
+    EXPECT_EQ(r.status, li::Status::Overflow) << "clamp " << clamp;
+    EXPECT_TRUE(ColorNear(r.color, dvec3(0), 0)) << "clamp " << clamp;
+  }
+}
+
 TEST(PhongShading, FloatAgreesWithDouble)
 {
   li::Light<float> light;

@@ -18,6 +18,8 @@ const char* ToString(Status status) noexcept
       return "collinear points";
     case Status::InvalidParameter:
       return "parameter out of range";
+    case Status::Overflow:
+      return "result out of the floating-point range";
   }
   return "unknown status";
 }

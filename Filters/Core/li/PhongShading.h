@@ -205,7 +205,9 @@ inline Vec3<T> DirectTerm(const Vec3<T>& position,
 /**
  * The Phong colour of one surface point (see the file comment for the model).
  * NaN/Inf in the point gives Status::NonFinite, a zero normal or eye vector
- * Status::ZeroVector; the colour is then black. Lights and material are
+ * Status::ZeroVector, a sum beyond the type's range (possible only with
+ * inputs far beyond a scene's, e.g. colours near its maximum)
+ * Status::Overflow; the colour is then black. Lights and material are
  * assumed valid (see ValidateLight, ValidateMaterial).
  */
 template<typename T>
@@ -236,6 +238,13 @@ inline ShadeResult<T> PhongShading(const SurfacePoint<T>& point,
   for (const Light<T>& light : lights)
   {
     color += DirectTerm(point.position, normal, v.normal, material, light, options.specular);
+  }
+  if (!IsFinite(color))
+  {
+    // Valid but extreme inputs (colours near the type's maximum, attenuation
+    // near zero) can overflow, and Inf times a zero factor is NaN: report it.
+    result.status = Status::Overflow;
+    return result;
   }
   result.color = options.clamp ? Saturate(color) : color;
   return result;

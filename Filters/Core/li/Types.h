@@ -27,10 +27,11 @@ namespace li
 enum class Status : std::uint8_t
 {
   Ok = 0,
-  NonFinite,       ///< an input held NaN or Inf
-  ZeroVector,      ///< a vector to normalize had zero length (a=b=c=0, p at the centre, ...)
-  Collinear,       ///< three points do not span a plane
-  InvalidParameter ///< a light or material parameter is out of its domain
+  NonFinite,        ///< an input held NaN or Inf
+  ZeroVector,       ///< a vector to normalize had zero length (a=b=c=0, p at the centre, ...)
+  Collinear,        ///< three points do not span a plane
+  InvalidParameter, ///< a light or material parameter is out of its domain
+  Overflow          ///< a result left the floating-point range (inputs far beyond a scene's)
 };
 
 /// A human-readable name of a status, for error messages.

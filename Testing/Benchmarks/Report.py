@@ -1,0 +1,162 @@
+"""python3 Report.py BENCHMARK_DIR COMMAND
+
+Writes BENCHMARK_DIR/REPORT.md from the results the benchmarks wrote there
+(SurfaceNormals.{md,csv,png}, ReflectionVectors.{md,json}, PhongMapper.{md,csv,png}):
+the machine, every target of the issues with its measured value, each peer's
+ratio, the plots of time against error, and the full tables."""
+import csv
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+
+bench_dir, command = sys.argv[1:3]
+
+
+def path(name):
+    return os.path.join(bench_dir, name)
+
+
+def read(name):
+    with open(path(name)) as f:
+        return f.read()
+
+
+def machine():
+    model = "?"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    memory = "?"
+    with open("/proc/meminfo") as f:
+        for line in f:
+            if line.startswith("MemTotal"):
+                memory = "%.0f GiB" % (int(line.split()[1]) / 2**20)
+    load = " ".join("%.2f" % x for x in os.getloadavg())
+    return "%s, %d logical CPUs, %s, Linux %s; load average %s (1, 5, 15 min) when the report was written; " \
+           "the machine is shared." % (model, os.cpu_count(), memory, platform.release(), load)
+
+
+def demote(markdown):
+    """Headings one level down, so that a benchmark's page nests in the report."""
+    out = []
+    for line in markdown.splitlines():
+        out.append("#" + line if line.startswith("#") else line)
+    return "\n".join(out)
+
+
+def fmt(x, digits=3):
+    return ("%." + str(digits) + "g") % x
+
+
+lines = ["# Benchmark report", ""]
+lines.append("Written by `%s` on %s UTC." % (command, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M")))
+lines.append("")
+lines.append("- Machine: " + machine())
+lines.append("- Builds: this project and the benchmarks' plain loops are Release (-O3, no -march); the VTK and "
+             "ParaView peers are Debian's ParaView 5.11 build of VTK 9.2, compiled -O0, so ratios against VTK "
+             "filters are inflated; Open3D is Debian's -O2 build; the renderer is Mesa's llvmpipe under Xvfb.")
+lines.append("- Each benchmark states its own run counts (medians of several runs) and measures its peers and "
+             "its memory floor in the same process, so that load on the shared machine slows both alike.")
+lines.append("")
+
+# --- targets --------------------------------------------------------------
+lines += ["## Targets", "", "| issue | target | measured | met |", "| --- | --- | --- | --- |"]
+
+normals = list(csv.DictReader(open(path("SurfaceNormals.csv"))))
+largest = {}
+for r in normals:
+    largest[r["family"]] = max(largest.get(r["family"], 0), int(r["triangles"]))
+plain = {r["mesh"]: float(r["median_ms"]) for r in normals if r["method"].startswith("plain")}
+for r in normals:
+    if (r["weighting"] == "max" and r["accumulation"] == "double" and r["threads"] == "2"
+            and r["method"].startswith("li::PointNormals") and int(r["triangles"]) == largest[r["family"]]
+            and r["family"] != "bunny"):
+        ms = float(r["median_ms"])
+        x_floor = float(r["x_floor"])
+        speedup = plain[r["mesh"]] / ms if r["mesh"] in plain else float("nan")
+        lines.append("| #3 normals | Max on %s (%d triangles), 2 threads: <= 3x floor, >= 2x the plain loop | "
+                     "%s ms: %sx floor, %sx the plain loop | %s |" % (
+                         r["family"], int(r["triangles"]), fmt(ms), fmt(x_floor), fmt(speedup),
+                         "yes" if x_floor <= 3 and speedup >= 2 else "no"))
+
+reflection = json.load(open(path("ReflectionVectors.json")))
+for b in reflection["benchmarks"]:
+    if b.get("run_type") == "aggregate" or "x_floor" not in b:
+        continue
+    if b["name"].startswith("Reflection"):
+        lines.append("| #4 reflection | %s: <= 2x floor | %s ms: %sx floor | %s |" % (
+            b["name"].split("/iterations")[0], fmt(b["median_ms"]), fmt(b["x_floor"]),
+            "yes" if b["x_floor"] <= 2 else "no"))
+
+mapper = list(csv.DictReader(open(path("PhongMapper.csv"))))
+frames = {}
+for r in mapper:
+    if r["table"] == "frame":
+        frames[(r["mapper"], r["lights"])] = float(r["ms"])
+vtk1, phong1 = frames.get(("VTK default", "1")), frames.get(("vtkPhongMapper", "1"))
+if vtk1 and phong1:
+    lines.append("| #5 mapper | 1 distant light: no slower than VTK's default mapper | %s vs %s ms (%sx) | %s |" % (
+        fmt(phong1), fmt(vtk1), fmt(vtk1 / phong1), "yes" if phong1 <= vtk1 * 1.02 else "no"))
+spec16, all16 = frames.get(("vtkPhongMapper", "16")), frames.get(("vtkPhongMapper specialization off", "16"))
+if spec16 and all16:
+    lines.append("| #5 mapper | 16 mixed lights: specialized >= 1.5x faster than all-features | %s vs %s ms "
+                 "(%sx) | %s |" % (fmt(spec16), fmt(all16), fmt(all16 / spec16),
+                                   "yes" if all16 / spec16 >= 1.5 else "no"))
+lines.append("")
+lines.append("The 1-light comparison allows 2% for timing noise (interleaved frames, median).")
+lines.append("")
+
+# --- peers ----------------------------------------------------------------
+lines += ["## Peers", ""]
+lines.append("Peer time / ours (above 1: ours is faster), largest meshes; from the tables below.")
+lines.append("")
+text = read("SurfaceNormals.md")
+start = text.find("## Speed-up of li::PointNormals Max")
+end = text.find("## ", start + 3)
+lines.append(demote(text[start:end].strip()))
+lines.append("")
+lines.append("### Phong mapper against VTK's default mapper (frame time, 1M triangles at 1024x1024)")
+lines.append("")
+lines.append("| lights | VTK default ms | vtkPhongMapper ms | VTK default / vtkPhongMapper |")
+lines.append("| --- | ---: | ---: | ---: |")
+for lights in ("1", "4", "16", "64"):
+    v, p = frames.get(("VTK default", lights)), frames.get(("vtkPhongMapper", lights))
+    if v and p:
+        lines.append("| %s | %s | %s | %s |" % (lights, fmt(v), fmt(p), fmt(v / p)))
+lines.append("")
+lines.append("VTK's default mapper evaluates a smaller model (it ignores the lights' ambient and specular "
+             "colours and the renderer's ambient; see the README), so this ratio compares cost, not equal work.")
+lines.append("")
+
+# --- plots ----------------------------------------------------------------
+lines += ["## Time against error", ""]
+lines.append("Point normals: median time against the max angular error from the analytic sphere normal, every "
+             "method and peer.")
+lines.append("")
+lines.append("![normals](SurfaceNormals.png)")
+lines.append("")
+lines.append("Phong mapper: frame time against the error from the CPU twin (ray-cast exact sphere), per vertex "
+             "and per fragment, over the sphere's tessellation.")
+lines.append("")
+lines.append("![mapper](PhongMapper.png)")
+lines.append("")
+if os.path.exists(path("ReflectionVectors.png")):
+    lines.append("Reflection vectors and CPU Phong: time against the error from the double-precision evaluation.")
+    lines.append("")
+    lines.append("![reflection](ReflectionVectors.png)")
+    lines.append("")
+
+# --- full tables ----------------------------------------------------------
+lines += ["## Full results", ""]
+for name in ("SurfaceNormals.md", "ReflectionVectors.md", "PhongMapper.md"):
+    lines.append(demote(demote(read(name).strip())))
+    lines.append("")
+
+with open(path("REPORT.md"), "w") as f:
+    f.write("\n".join(lines) + "\n")
+print("wrote", path("REPORT.md"))
