@@ -1,7 +1,7 @@
 # Tests of the VTK filters in LocalIllumination::Filters.
 li_add_gtest(TestImplicitNormals
   SOURCES TestImplicitNormals.cxx
-  LIBRARIES LocalIllumination::Filters VTK::FiltersSources VTK::CommonDataModel
+  LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::FiltersSources VTK::CommonDataModel
   LABELS filters)
 li_add_gtest(TestPhongMapping
   SOURCES TestPhongMapping.cxx
@@ -9,11 +9,11 @@ li_add_gtest(TestPhongMapping
   LABELS filters)
 li_add_gtest(TestReflectionVectors
   SOURCES TestReflectionVectors.cxx
-  LIBRARIES LocalIllumination::Filters VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
+  LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
   LABELS filters)
 li_add_gtest(TestPhongShading
   SOURCES TestPhongShading.cxx
-  LIBRARIES LocalIllumination::Filters VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
+  LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
   LABELS filters)
 # vtkGhostCellsGenerator (VTK::FiltersParallelDIY2) is optional for the ghost-cell test.
 set(_li_surface_normals_ghosts)
@@ -22,7 +22,7 @@ if(TARGET VTK::FiltersParallelDIY2)
 endif()
 li_add_gtest(TestSurfaceNormals
   SOURCES TestSurfaceNormals.cxx
-  LIBRARIES LocalIllumination::Filters LocalIllumination::Core VTK::FiltersCore VTK::FiltersSources
+  LIBRARIES LocalIllumination::Filters LocalIllumination::Core LocalIlluminationTestHeaders VTK::FiltersCore VTK::FiltersSources
     VTK::CommonDataModel VTK::CommonExecutionModel ${_li_surface_normals_ghosts}
   LABELS filters)
 if(TARGET VTK::FiltersParallelDIY2)
@@ -42,5 +42,5 @@ li_add_gtest(TestBadInput
 
 li_add_gtest(TestDeterminism
   SOURCES TestDeterminism.cxx
-  LIBRARIES LocalIllumination::Filters VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
+  LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
   LABELS filters)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkImplicitNormals against the analytic normals of vtkSphere, vtkPlane and
 // vtkQuadric.
+#include "FilterEvents.h"
+
 #include "vtkImplicitNormals.h"
 
 #include "vtkCommand.h"
@@ -40,19 +42,8 @@ glm::dvec3 Tuple(vtkDataArray* array, vtkIdType i)
 }
 
 /// Counts error and warning events of an object.
-class EventCounter : public vtkCommand
-{
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->LastMessage = data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string LastMessage;
-};
+using li::testing::EventCounter;
+using li::testing::Watch;
 
 vtkSmartPointer<vtkPolyData> MakeSphere(double radius, const double center[3])
 {

@@ -2,6 +2,8 @@
 // vtkPhongShading: analytic Phong colours, every vtkLight and vtkProperty field
 // changing the result as the mapping documents, invalid parameters, invalid
 // normals, 8-bit output, composite input and SMP determinism.
+#include "FilterEvents.h"
+
 #include "vtkPhongShading.h"
 
 #include "vtkCamera.h"
@@ -38,27 +40,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kS = 1.0 / std::sqrt(2.0);
 constexpr double kDeg = M_PI / 180.0;
 
-class EventCounter : public vtkCommand
-{
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->LastMessage = data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string LastMessage;
-};
-
-vtkSmartPointer<EventCounter> Watch(vtkObject* object)
-{
-  auto counter = vtkSmartPointer<EventCounter>::New();
-  object->AddObserver(vtkCommand::ErrorEvent, counter);
-  object->AddObserver(vtkCommand::WarningEvent, counter);
-  return counter;
-}
+using li::testing::EventCounter;
+using li::testing::Watch;
 
 vtkSmartPointer<vtkPolyData> MakePoints(const std::vector<glm::dvec3>& positions,
   const std::vector<glm::dvec3>& normals)

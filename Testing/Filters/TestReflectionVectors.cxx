@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkReflectionVectors against analytic reflection vectors and cosines, its
 // array options, invalid normals, invalid lights, composite input and SMP.
+#include "FilterEvents.h"
+
 #include "vtkReflectionVectors.h"
 
 #include "vtkCamera.h"
@@ -35,34 +37,8 @@ namespace
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kS = 1.0 / std::sqrt(2.0);
 
-class EventCounter : public vtkCommand
-{
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    if (event == vtkCommand::ProgressEvent)
-    {
-      ++this->Progress;
-      return;
-    }
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->LastMessage = data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  int Progress = 0;
-  std::string LastMessage;
-};
-
-vtkSmartPointer<EventCounter> Watch(vtkObject* object)
-{
-  auto counter = vtkSmartPointer<EventCounter>::New();
-  object->AddObserver(vtkCommand::ErrorEvent, counter);
-  object->AddObserver(vtkCommand::WarningEvent, counter);
-  object->AddObserver(vtkCommand::ProgressEvent, counter);
-  return counter;
-}
+using li::testing::EventCounter;
+using li::testing::Watch;
 
 /// A vertex-only polydata with the given points and active normals.
 vtkSmartPointer<vtkPolyData> MakePoints(const std::vector<glm::dvec3>& positions,

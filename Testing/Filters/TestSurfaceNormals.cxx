@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkSurfaceNormals in VTK pipelines: every property, against analytic normals
 // and against vtkPolyDataNormals where the two should agree.
+#include "FilterEvents.h"
+
 #include "vtkSurfaceNormals.h"
 
 #include "vtkCell.h"
@@ -72,35 +74,8 @@ glm::dvec3 Point(vtkPolyData* mesh, vtkIdType i)
 }
 
 /// Counts error, warning and progress events of an object.
-class EventCounter : public vtkCommand
-{
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    if (event == vtkCommand::ProgressEvent)
-    {
-      this->Progress.push_back(*static_cast<double*>(data));
-      return;
-    }
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Messages += (data ? static_cast<const char*>(data) : "");
-    this->Messages += "\n";
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string Messages;
-  std::vector<double> Progress;
-};
-
-vtkSmartPointer<EventCounter> Watch(vtkObject* object)
-{
-  auto counter = vtkSmartPointer<EventCounter>::New();
-  object->AddObserver(vtkCommand::ErrorEvent, counter);
-  object->AddObserver(vtkCommand::WarningEvent, counter);
-  object->AddObserver(vtkCommand::ProgressEvent, counter);
-  return counter;
-}
+using li::testing::EventCounter;
+using li::testing::Watch;
 
 vtkSmartPointer<vtkPolyData> Sphere(int theta = 64,
   int phi = 33,
@@ -917,8 +892,8 @@ TEST(SurfaceNormals, CompositeInputOfTwoSpheres)
       ASSERT_EQ(Tuple(n, i), Tuple(m, i)) << "point " << i;
     }
   }
-  EXPECT_GT(events->Progress.size(), 4u);
-  EXPECT_EQ(events->Progress.back(), 1.0);
+  EXPECT_GT(events->ProgressValues.size(), 4u);
+  EXPECT_EQ(events->ProgressValues.back(), 1.0);
 }
 
 namespace
@@ -1143,12 +1118,12 @@ TEST(SurfaceNormals, ReportsProgressAndHonoursAbort)
     vtkNew<vtkSurfaceNormals> f;
     auto events = Watch(f);
     RunFilter(f, sphere);
-    ASSERT_GE(events->Progress.size(), 4u);
-    for (std::size_t i = 1; i < events->Progress.size(); ++i)
+    ASSERT_GE(events->ProgressValues.size(), 4u);
+    for (std::size_t i = 1; i < events->ProgressValues.size(); ++i)
     {
-      EXPECT_GE(events->Progress[i], events->Progress[i - 1]);
+      EXPECT_GE(events->ProgressValues[i], events->ProgressValues[i - 1]);
     }
-    EXPECT_EQ(events->Progress.back(), 1.0);
+    EXPECT_EQ(events->ProgressValues.back(), 1.0);
   }
   {
     vtkNew<vtkSurfaceNormals> f;

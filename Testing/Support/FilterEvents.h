@@ -3,8 +3,9 @@
  * @brief Counts a VTK object's error, warning and progress events in tests.
  *
  * `auto events = li::testing::Watch(filter);` then `events->Errors`,
- * `events->Warnings`, `events->Progress` and `events->LastMessage` (the text
- * of the last error or warning). Observing ErrorEvent also keeps VTK from
+ * `events->Warnings`, `events->Progress` (a count; the amounts in
+ * `events->ProgressValues`), `events->LastMessage` (the text of the last
+ * error or warning) and `events->Messages` (all of them). Observing ErrorEvent also keeps VTK from
  * printing the message, so expected errors stay out of the test log.
  */
 #ifndef LocalIllumination_FilterEvents_h
@@ -15,6 +16,7 @@
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <vector>
 
 namespace li
 {
@@ -30,6 +32,7 @@ public:
     if (event == vtkCommand::ProgressEvent)
     {
       ++this->Progress;
+      this->ProgressValues.push_back(data ? *static_cast<double*>(data) : -1.0);
       return;
     }
     (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
@@ -39,6 +42,7 @@ public:
   int Errors = 0;
   int Warnings = 0;
   int Progress = 0;
+  std::vector<double> ProgressValues; ///< the amount of each progress event
   std::string LastMessage;
   std::string Messages; ///< every error and warning, one per line
 };
