@@ -3,7 +3,14 @@
 add_library(LocalIlluminationCore
   li/MeshTopology.cxx
   li/PhongShading.cxx
+  li/ReflectionVectors.cxx
   li/SurfaceNormals.cxx)
+# The reflection pass's tile loops (sqrt, division, selects) vectorize only
+# without errno for sqrt and without the assumption that FP exceptions are
+# observed; neither flag changes a result (IEEE rounding is kept). No FMA
+# contraction, so that its SIMD clones (SSE2, AVX2, AVX-512F) give identical bits.
+set_source_files_properties(li/ReflectionVectors.cxx PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
 add_library(LocalIllumination::Core ALIAS LocalIlluminationCore)
 set_target_properties(LocalIlluminationCore PROPERTIES EXPORT_NAME Core)
 target_include_directories(LocalIlluminationCore PUBLIC

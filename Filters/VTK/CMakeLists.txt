@@ -16,7 +16,3 @@ vtk_module_add_module(LocalIllumination::Filters
   PRIVATE_HEADERS LightingInputs.h NormalsOutput.h)
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})
-# vtkReflectionVectors' normalization loop vectorizes only when sqrt need not set errno.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(vtkReflectionVectors.cxx PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-endif()

@@ -47,11 +47,17 @@
  * new array. The output always keeps every input array.
  *
  * Works on vtkDataSet and composite datasets (each vtkDataSet leaf is
- * processed; warnings are summed over leaves). Threaded with vtkSMPTools; the
- * result does not depend on the backend or thread count (each point is
- * computed independently). Reports progress and honours AbortExecute.
+ * processed; warnings are summed over leaves). Threaded with vtkSMPTools: it
+ * runs on vtkSMPTools' backend and thread count, one thread with VTK's
+ * default Sequential backend; select threads as for any VTK filter, e.g.
+ * VTK_SMP_BACKEND_IN_USE=STDThread and VTK_SMP_MAX_THREADS=2 in the
+ * environment, or vtkSMPTools::SetBackend("STDThread") and
+ * vtkSMPTools::Initialize(2). The result is bit-identical for every backend
+ * and thread count (each point is computed independently, by
+ * li::ReflectionVectors). Reports progress and honours AbortExecute.
  *
- * @sa vtkPhongShading li::vtk::ConvertLight vtkLight vtkLightCollection
+ * @sa li::ReflectionVectors vtkPhongShading li::vtk::ConvertLight vtkLight
+ * vtkLightCollection
  */
 #ifndef vtkReflectionVectors_h
 #define vtkReflectionVectors_h
@@ -111,7 +117,9 @@ public:
    * Precision of the output arrays: vtkAlgorithm::SINGLE_PRECISION (float),
    * DOUBLE_PRECISION (double) or DEFAULT_PRECISION (that of the normals
    * array; float when it is neither float nor double). The computation is
-   * always in double. Default: DEFAULT_PRECISION.
+   * in float when the normals, the points and the output are float (the
+   * inputs then hold no more precision than float), else in double.
+   * Default: DEFAULT_PRECISION.
    */
   vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
   vtkGetMacro(OutputPrecision, int);

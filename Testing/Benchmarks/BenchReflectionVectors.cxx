@@ -9,8 +9,17 @@
 //   x_floor_alloc    time / the floor with freshly allocated output (a filter
 //                    allocates its output arrays on every execution, so it
 //                    pays the first-touch page faults the plain triad does not)
-// Single thread (vtkSMPTools' default Sequential backend) unless the
-// environment sets VTK_SMP_BACKEND_IN_USE.
+//   threads          threads of the filters and of the triad (below)
+// Threads: the filters run their loops with vtkSMPTools, so they use its
+// backend and thread count: one thread with VTK's default Sequential backend,
+// or e.g. VTK_SMP_BACKEND_IN_USE=STDThread VTK_SMP_MAX_THREADS=2 in the
+// environment. The triad runs on vtkSMPTools::GetEstimatedNumberOfThreads()
+// std::threads (contiguous slices), so that the floor is always the
+// bandwidth available to the same number of threads as the filter.
+// The floor counts the bytes the pass must move (each output written once,
+// each input read once) at the triad's bandwidth; it does not count the
+// read-for-ownership of written lines, which the triad pays but the
+// reflection pass avoids with streaming stores.
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkLight.h"
@@ -22,6 +31,7 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkReflectionVectors.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <benchmark/benchmark.h>
@@ -32,6 +42,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace
@@ -43,8 +54,15 @@ double Seconds(Clock::time_point a, Clock::time_point b)
   return std::chrono::duration<double>(b - a).count();
 }
 
-/// Median of 5 triads a = b + s c over 3n floats each (36 bytes per point).
-/// fresh: a is newly allocated (and page-faulted) in every run.
+/// Threads of the filters' vtkSMPTools loops, and of the triad.
+int Threads()
+{
+  return std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+}
+
+/// Median of 5 triads a = b + s c over 3n floats each (36 bytes per point),
+/// on Threads() threads. fresh: a is newly allocated (and page-faulted) in
+/// every run.
 double TriadBytesPerSecond(vtkIdType n, bool fresh)
 {
   static std::map<std::pair<vtkIdType, bool>, double> cache;
@@ -69,9 +87,29 @@ double TriadBytesPerSecond(vtkIdType n, bool fresh)
       a = owned.get();
     }
     const float s = 3.0f;
-    for (std::size_t i = 0; i < m; ++i)
+    auto triad = [&](std::size_t begin, std::size_t end)
     {
-      a[i] = b[i] + s * c[i];
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        a[i] = b[i] + s * c[i];
+      }
+    };
+    const std::size_t threads = static_cast<std::size_t>(Threads());
+    if (threads == 1)
+    {
+      triad(0, m);
+    }
+    else
+    {
+      std::vector<std::thread> pool;
+      for (std::size_t t = 0; t < threads; ++t)
+      {
+        pool.emplace_back(triad, m * t / threads, m * (t + 1) / threads);
+      }
+      for (auto& thread : pool)
+      {
+        thread.join();
+      }
     }
     benchmark::DoNotOptimize(a);
     benchmark::ClobberMemory();
@@ -145,6 +183,7 @@ void Report(benchmark::State& state, vtkIdType n, double bytesPerPoint, double s
   state.counters["x_floor"] = seconds / floor;
   state.counters["x_floor_alloc"] = seconds / floorAlloc;
   state.counters["triad_GBps"] = 1e-9 * TriadBytesPerSecond(n, false);
+  state.counters["threads"] = Threads();
   state.SetItemsProcessed(state.iterations() * n);
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
 }

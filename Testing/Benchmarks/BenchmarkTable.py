@@ -3,6 +3,7 @@
 Writes a Google Benchmark JSON result (with the counters median_ms, floor_ms,
 x_floor) as a Markdown table, with the machine it ran on."""
 import json
+import os
 import sys
 
 result_path, output_path, title, command = sys.argv[1:5]
@@ -15,24 +16,27 @@ for b in result["benchmarks"]:
         continue
     rows.append(b)
 
+smp_backend = os.environ.get("VTK_SMP_BACKEND_IN_USE", "Sequential")
 lines = ["# " + title, ""]
 lines.append("Command: `%s`. Machine: %s, %d CPUs at %.0f MHz, load average %s (shared). The filters and "
              "this benchmark are compiled Release (-O3); the VTK they run in is ParaView 5.11's (Debian, -O0); "
-             "vtkSMPTools' Sequential backend (1 thread). Date: %s." % (
+             "the filters' loops run on vtkSMPTools (backend %s; `threads` column: 1 with the default Sequential "
+             "backend, else VTK_SMP_MAX_THREADS with VTK_SMP_BACKEND_IN_USE=STDThread). Date: %s." % (
                  command, context.get("host_name", "?"), context.get("num_cpus", 0), context.get("mhz_per_cpu", 0),
-                 " ".join("%.2f" % x for x in context.get("load_avg", [])), context.get("date", "?")))
+                 " ".join("%.2f" % x for x in context.get("load_avg", [])), smp_backend, context.get("date", "?")))
 lines.append("")
-lines.append("`floor` is the time to move the pass's bytes at the bandwidth of a STREAM-like triad measured in "
-             "the same run; `x floor` is the median time over it.")
+lines.append("`floor` is the time to move the pass's bytes (inputs read once, outputs written once) at the "
+             "bandwidth of a STREAM-like triad measured in the same run on the same number of threads as the "
+             "filter; `x floor` is the median time over it.")
 lines.append("")
-lines.append("| benchmark | median ms | floor ms | x floor | triad GB/s |")
-lines.append("| --- | ---: | ---: | ---: | ---: |")
+lines.append("| benchmark | median ms | floor ms | x floor | triad GB/s | threads |")
+lines.append("| --- | ---: | ---: | ---: | ---: | ---: |")
 for b in rows:
     if "median_ms" not in b:
         continue
-    lines.append("| %s | %.2f | %.2f | %.1f | %.1f |" % (
+    lines.append("| %s | %.2f | %.2f | %.1f | %.1f | %d |" % (
         b["name"], b["median_ms"], b.get("floor_ms", float("nan")), b.get("x_floor", float("nan")),
-        b.get("triad_GBps", float("nan"))))
+        b.get("triad_GBps", float("nan")), int(b.get("threads", 1))))
 with open(output_path, "w") as f:
     f.write("\n".join(lines) + "\n")
 print("wrote", output_path)

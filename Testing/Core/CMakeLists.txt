@@ -4,6 +4,7 @@ li_add_gtest(TestCore
     TestPlaneNormal.cxx
     TestImplicitNormal.cxx
     TestReflect.cxx
+    TestReflectionVectors.cxx
     TestPhongTerms.cxx
     TestPhongShading.cxx
     TestSurfaceNormals.cxx
