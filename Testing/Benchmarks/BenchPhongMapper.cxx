@@ -69,13 +69,15 @@ enum class Mapper
 {
   Vtk,
   Phong,
-  PhongAllFeatures
+  PhongAllFeatures,
+  Unlit ///< vtkPhongMapper with the actor's lighting off: the frame without shading
 };
 
 const char* Name(Mapper m)
 {
   return m == Mapper::Vtk ? "VTK default"
     : m == Mapper::Phong  ? "vtkPhongMapper"
+    : m == Mapper::Unlit  ? "vtkPhongMapper lighting off"
                           : "vtkPhongMapper specialization off";
 }
 
@@ -97,8 +99,12 @@ struct Rig
     else
     {
       auto phong = vtkSmartPointer<vtkPhongMapper>::New();
-      phong->SetSpecialization(kind == Mapper::Phong);
+      phong->SetSpecialization(kind != Mapper::PhongAllFeatures);
       this->mapper = phong;
+    }
+    if (kind == Mapper::Unlit)
+    {
+      this->actor->GetProperty()->LightingOff();
     }
     this->mapper->SetInputData(mesh);
     this->actor->SetMapper(this->mapper);
@@ -150,7 +156,7 @@ struct Rig
 std::vector<double> MedianFrameMs(vtkPolyData* mesh, int lightCount, int frames)
 {
   std::vector<std::unique_ptr<Rig>> rigs;
-  for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures })
+  for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures, Mapper::Unlit })
   {
     rigs.push_back(std::make_unique<Rig>(mesh, m, lightCount));
   }
@@ -248,13 +254,14 @@ int main(int argc, char* argv[])
   md
     << "## Frame time, " << triangles << " triangles at 1024x1024 (median of " << frames
     << " interleaved frames, ms)\n\n| lights | VTK default | vtkPhongMapper | specialization off | "
-       "all-features / specialized |\n|---|---|---|---|---|\n";
+       "all-features / specialized | lighting off | shading cost, all-features / specialized "
+       "|\n|---|---|---|---|---|---|---|\n";
   const std::vector<int> lightCounts =
     quick ? std::vector<int>{ 1, 16 } : std::vector<int>{ 1, 4, 16, 64 };
   for (int count : lightCounts)
   {
     const std::vector<double> ms = MedianFrameMs(mesh, count, frames);
-    for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures })
+    for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures, Mapper::Unlit })
     {
       const double t = ms[static_cast<std::size_t>(m)];
       csv << "frame," << Name(m) << "," << count << "," << theta << "," << theta / 2 << ","
@@ -263,8 +270,12 @@ int main(int argc, char* argv[])
     }
     md << "| " << (count == 1 ? "1 distant" : std::to_string(count) + " mixed") << " | "
        << Fixed(ms[0], 1) << " | " << Fixed(ms[1], 1) << " | " << Fixed(ms[2], 1) << " | "
-       << Fixed(ms[2] / ms[1], 2) << "x |\n";
+       << Fixed(ms[2] / ms[1], 2) << "x | " << Fixed(ms[3], 1) << " | "
+       << Fixed((ms[2] - ms[3]) / (ms[1] - ms[3]), 2) << "x |\n";
   }
+  md << "\n*lighting off*: the same mapper and frame with the actor's lighting off (VTK's unlit "
+        "shader), the cost of everything but shading: rasterizing ~1M one-pixel triangles on "
+        "llvmpipe. *shading cost*: each frame minus that.\n";
 
   // 2. Per vertex against per fragment on the analytic sphere, mixed lights.
   md << "\n## Per-vertex vs per-fragment, mixed scene (8 lights), 512x512, error against the "
