@@ -5,6 +5,8 @@
 #include "PhongMapping.h"
 #include "PhongTermsGLSL.h"
 
+#include "vtk_glew.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
@@ -284,7 +286,22 @@ bool PhongSignature::operator==(const PhongSignature& o) const
     this->VtkColors == o.VtkColors && this->HaveNormals == o.HaveNormals &&
     this->Distant == o.Distant && this->Point == o.Point && this->Spot == o.Spot &&
     this->Attenuation == o.Attenuation && this->Specular == o.Specular && this->Model == o.Model &&
-    this->Clamp == o.Clamp;
+    this->Clamp == o.Clamp && this->MaxLights == o.MaxLights;
+}
+
+int PhongShaderGenerator::LightLimit(bool perVertex)
+{
+  if (this->FragmentUniformVectors < 0)
+  {
+    GLint fragment = 0, vertex = 0;
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &fragment);
+    glGetIntegerv(GL_MAX_VERTEX_UNIFORM_VECTORS, &vertex);
+    this->FragmentUniformVectors = fragment;
+    this->VertexUniformVectors = vertex;
+  }
+  const int budget = perVertex ? this->VertexUniformVectors : this->FragmentUniformVectors;
+  const int fit = (budget - ReservedUniformVectors) / UniformVectorsPerLight;
+  return std::max(1, std::min(MaximumNumberOfLights, fit));
 }
 
 std::string PhongSignature::ToString() const
@@ -364,6 +381,8 @@ PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
   this->Lights.clear();
   bool anySpecularLight = false;
   int ignored = 0;
+  s.MaxLights = std::min(
+    settings.MaximumNumberOfLights, this->LightLimit(settings.PerVertex && perVertexPossible));
   for (const li::Light<double>& light : world)
   {
     this->AmbientLight += light.ambient;
@@ -371,7 +390,7 @@ PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
     {
       continue; // folded into the ambient constant; no code
     }
-    if (static_cast<int>(this->Lights.size()) >= MaximumNumberOfLights)
+    if (static_cast<int>(this->Lights.size()) >= s.MaxLights)
     {
       ++ignored;
       continue;
@@ -403,7 +422,7 @@ PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
   if (ignored > 0)
   {
     error += std::string(error.empty() ? "" : "; ") + std::to_string(ignored) +
-      " lights beyond the maximum of " + std::to_string(MaximumNumberOfLights) + " ignored";
+      " lights beyond the maximum of " + std::to_string(s.MaxLights) + " ignored";
   }
   s.Specular = anySpecularLight && li::MaxAbs(this->Material.ks) > 0.0;
   s.PerVertex = settings.PerVertex && perVertexPossible && !this->Lights.empty();
@@ -449,7 +468,7 @@ std::string PhongShaderGenerator::UniformDeclarations(const PhongSignature& s, b
   }
   if (all)
   {
-    const int n = MaximumNumberOfLights;
+    const int n = s.MaxLights;
     os << "uniform int li_lightCount;\n"
        << "uniform int li_lightType[" << n << "];\n"
        << "uniform vec3 li_lightPosition[" << n << "];\n"
@@ -736,6 +755,7 @@ void PhongMapperCore::ShadersBuilt(const void* primitive,
   this->Statistics->LastFragmentSource = shaders[vtkShader::Fragment]->GetSource();
   this->Statistics->LastVertexSource = shaders[vtkShader::Vertex]->GetSource();
   this->Statistics->LastSignature = s.ToString();
+  this->Statistics->LightLimit = s.MaxLights;
 }
 
 bool PhongMapperCore::SetUniforms(const void* primitive, vtkShaderProgram* program)

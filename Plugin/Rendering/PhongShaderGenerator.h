@@ -61,6 +61,7 @@ struct PhongSettings
   bool UseGlobalAmbient = false;             ///< false: vtkRenderer::Ambient
   glm::dvec3 GlobalAmbient{ 0.0, 0.0, 0.0 }; ///< used when UseGlobalAmbient
   bool Specialize = true;
+  int MaximumNumberOfLights = 64; ///< direct lights evaluated, in [1, 64]
 };
 
 /// What decides the generated code. Two scenes with equal signatures share
@@ -79,6 +80,7 @@ struct PhongSignature
   bool Specular = false;    ///< ks != 0 and some Ls != 0
   li::SpecularModel Model = li::SpecularModel::Phong;
   bool Clamp = true;
+  int MaxLights = 64; ///< the size of the all-features shader's uniform arrays
 
   bool operator==(const PhongSignature& o) const;
   bool operator!=(const PhongSignature& o) const { return !(*this == o); }
@@ -89,8 +91,23 @@ struct PhongSignature
 class PhongShaderGenerator
 {
 public:
-  /// Lights beyond this count are ignored (with a warning).
+  /// Lights beyond this count are ignored (with an error). Lower when the
+  /// driver's uniform budget is smaller (see LightLimit).
   static constexpr int MaximumNumberOfLights = 64;
+  /// Uniform vectors a direct light may take (the all-features shader's 7
+  /// arrays; a specialized shader needs at most 6), and those the rest of the
+  /// shader may take (VTK's own uniforms, the material).
+  static constexpr int UniformVectorsPerLight = 7;
+  static constexpr int ReservedUniformVectors = 64;
+
+  /**
+   * The most direct lights a shader may evaluate with the current OpenGL
+   * context: MaximumNumberOfLights, or fewer when the driver's
+   * GL_MAX_FRAGMENT_UNIFORM_VECTORS (GL_MAX_VERTEX_UNIFORM_VECTORS for
+   * per-vertex shading) leaves less room, so that no generated shader is
+   * rejected. Queried once per generator, with the context current.
+   */
+  int LightLimit(bool perVertex);
 
   /**
    * Converts the renderer's lights and the actor's material for this frame
@@ -127,6 +144,8 @@ private:
   li::Material<double> Material;
   glm::dvec3 AmbientLight{ 0.0 }; ///< G + sum La
   bool Parallel = false;
+  int FragmentUniformVectors = -1; ///< the driver's limits, -1 until queried
+  int VertexUniformVectors = -1;
 };
 
 /// What the mapper knows about the primitive being drawn (see LitState).
@@ -171,6 +190,7 @@ struct PhongStatistics
   std::string LastSignature;
   std::string LastError;
   std::string LastInputError; ///< of CheckRenderInput, reported once
+  int LightLimit = 0;         ///< of the last frame
 };
 
 /**

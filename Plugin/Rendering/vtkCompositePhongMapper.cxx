@@ -20,6 +20,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 
+#include <algorithm>
+
 namespace
 {
 /// The helper: a vtkCompositeMapperHelper2 (itself a vtkOpenGLPolyDataMapper)
@@ -257,6 +259,26 @@ void vtkCompositePhongMapper::GetGlobalAmbient(double rgb[3]) const
   rgb[0] = g.x;
   rgb[1] = g.y;
   rgb[2] = g.z;
+}
+
+void vtkCompositePhongMapper::SetMaximumNumberOfLights(int count)
+{
+  count = std::max(1, std::min(li::vtk::PhongShaderGenerator::MaximumNumberOfLights, count));
+  if (this->Settings->MaximumNumberOfLights != count)
+  {
+    this->Settings->MaximumNumberOfLights = count;
+    this->Modified();
+  }
+}
+
+int vtkCompositePhongMapper::GetMaximumNumberOfLights() const
+{
+  return this->Settings->MaximumNumberOfLights;
+}
+
+int vtkCompositePhongMapper::GetLightLimit() const
+{
+  return this->Statistics->LightLimit;
 }
 
 void vtkCompositePhongMapper::SetSpecialization(bool specialize)

@@ -113,6 +113,12 @@ public:
   bool GetSpecialization() const;
   void SpecializationOn() { this->SetSpecialization(true); }
   void SpecializationOff() { this->SetSpecialization(false); }
+
+  /// See vtkPhongMapper::SetMaximumNumberOfLights. Default: 64.
+  void SetMaximumNumberOfLights(int count);
+  int GetMaximumNumberOfLights() const;
+  /// The light limit of the last generated shader (0 before the first).
+  int GetLightLimit() const;
   ///@}
 
   /// How many times shader sources were generated (every helper and primitive type).

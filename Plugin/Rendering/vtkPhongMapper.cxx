@@ -13,6 +13,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkPhongMapper);
 
 vtkPhongMapper::vtkPhongMapper()
@@ -102,6 +104,26 @@ void vtkPhongMapper::GetGlobalAmbient(double rgb[3]) const
   rgb[2] = g.z;
 }
 
+void vtkPhongMapper::SetMaximumNumberOfLights(int count)
+{
+  count = std::max(1, std::min(li::vtk::PhongShaderGenerator::MaximumNumberOfLights, count));
+  if (this->Core->Settings->MaximumNumberOfLights != count)
+  {
+    this->Core->Settings->MaximumNumberOfLights = count;
+    this->Modified();
+  }
+}
+
+int vtkPhongMapper::GetMaximumNumberOfLights() const
+{
+  return this->Core->Settings->MaximumNumberOfLights;
+}
+
+int vtkPhongMapper::GetLightLimit() const
+{
+  return this->Core->Statistics->LightLimit;
+}
+
 void vtkPhongMapper::SetSpecialization(bool specialize)
 {
   if (this->Core->Settings->Specialize != specialize)
@@ -114,11 +136,6 @@ void vtkPhongMapper::SetSpecialization(bool specialize)
 bool vtkPhongMapper::GetSpecialization() const
 {
   return this->Core->Settings->Specialize;
-}
-
-int vtkPhongMapper::GetMaximumNumberOfLights()
-{
-  return li::vtk::PhongShaderGenerator::MaximumNumberOfLights;
 }
 
 int vtkPhongMapper::GetShaderRebuildCount() const

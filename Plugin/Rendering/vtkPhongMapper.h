@@ -36,8 +36,8 @@
  * and those feature flags, see GetShaderSignature) decides rebuilds: value
  * changes (colours, intensities, positions, directions, non-trivial
  * attenuation values, cone angles, exponents, shininess, global ambient) set
- * uniforms only. Up to 64 direct lights are used; more are ignored with an
- * error message.
+ * uniforms only. Up to MaximumNumberOfLights (64) direct lights are used;
+ * more are ignored with an error message.
  *
  * Lighting is computed per fragment by default; per vertex (Gouraud) on
  * request, when the input has point normals (otherwise per fragment).
@@ -148,10 +148,19 @@ public:
   void SpecializationOff() { this->SetSpecialization(false); }
   ///@}
 
-  /// The most direct (distant, point, spot) lights a shader evaluates, 64:
-  /// further lights are ignored with one error message. The all-features
-  /// shader's uniform arrays have this size (448 uniform vectors).
-  static int GetMaximumNumberOfLights();
+  /**
+   * The most direct (distant, point, spot) lights a shader evaluates, in
+   * [1, 64]. Default: 64. Further lights are ignored with one error message
+   * naming the limit. The limit is lowered when the driver's uniform budget
+   * (GL_MAX_FRAGMENT_UNIFORM_VECTORS, or the vertex one for per-vertex
+   * shading) cannot hold 7 vectors per light beside 64 others, so that no
+   * generated shader is rejected; GetLightLimit() tells the limit in use.
+   * Ambient-only lights never count: they fold into one constant.
+   */
+  void SetMaximumNumberOfLights(int count);
+  int GetMaximumNumberOfLights() const;
+  /// The light limit of the last generated shader (0 before the first).
+  int GetLightLimit() const;
 
   /// How many times shader sources were generated (every primitive type).
   int GetShaderRebuildCount() const;

@@ -721,10 +721,11 @@ TEST(PhongMapperBadInput, NoLightsGiveGlobalAmbient)
 
 TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
 {
-  // Beyond vtkPhongMapper::GetMaximumNumberOfLights() direct lights the
-  // mapper says so once and renders the first ones; the shader compiles in
-  // both the specialized and the all-features form.
-  const int cap = vtkPhongMapper::GetMaximumNumberOfLights();
+  // Beyond the light limit (MaximumNumberOfLights, 64, or less on a driver
+  // with fewer uniforms) the mapper says so once and renders the first
+  // lights; the shader compiles in both the specialized and the all-features
+  // form.
+  const int cap = 64;
   std::vector<vtkSmartPointer<vtkLight>> lights;
   for (int i = 0; i < 1000; ++i)
   {
@@ -754,6 +755,7 @@ TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
     rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
     OIIO::ImageBuf image = rig.Render();
     image = rig.Render();
+    ASSERT_EQ(rig.phong->GetLightLimit(), cap) << "llvmpipe has room for 64 lights";
     ASSERT_EQ(errors.size(), 1u) << Joined(errors);
     const std::string expected =
       std::to_string(1000 - cap) + " lights beyond the maximum of " + std::to_string(cap);
@@ -765,6 +767,43 @@ TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
     reference.phong->SetSpecialization(specialize);
     EXPECT_EQ(DifferentPixels(image, reference.Render()), 0)
       << "the image must be that of the first " << cap << " lights";
+  }
+}
+
+TEST(PhongMapperBadInput, ALowerLightLimitIsHonoured)
+{
+  // MaximumNumberOfLights = 3 (as a driver with few uniforms would force):
+  // 5 lights render as the first 3, with one error naming the limit; the
+  // all-features shader's arrays shrink with it.
+  Scene s = MixedScene();
+  s.lights.resize(5);
+  for (bool specialize : { true, false })
+  {
+    SCOPED_TRACE(specialize ? "specialized" : "all features");
+    Rig rig(s);
+    rig.phong->SetSpecialization(specialize);
+    rig.phong->SetMaximumNumberOfLights(3);
+    std::vector<std::string> errors;
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetClientData(&errors);
+    observer->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* call) {
+        static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call));
+      });
+    rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
+    const OIIO::ImageBuf image = rig.Render();
+    EXPECT_EQ(rig.phong->GetLightLimit(), 3);
+    ASSERT_EQ(errors.size(), 1u) << Joined(errors);
+    EXPECT_NE(errors[0].find("2 lights beyond the maximum of 3"), std::string::npos) << errors[0];
+    if (!specialize)
+    {
+      EXPECT_NE(rig.Source().find("li_lightType[3]"), std::string::npos) << "arrays of 3";
+    }
+    Scene first = s;
+    first.lights.resize(3);
+    Rig reference(first);
+    reference.phong->SetSpecialization(specialize);
+    EXPECT_EQ(DifferentPixels(image, reference.Render()), 0);
   }
 }
 
