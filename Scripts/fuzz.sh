@@ -3,9 +3,10 @@
 # targets of Testing/Fuzz with Clang (coverage + ASan + UBSan on the project's
 # code) and run each one, from the committed regressions and a corpus kept in
 # BUILD_DIR/corpus/<target>. --time (default 20) bounds each target's run in
-# seconds (CI); --runs gives each target N executions (the long run:
-# `bash Scripts/fuzz.sh --runs 2500000` is 10^7 in all). Prints every
-# target's execution count and their total; any finding stops the script
+# seconds (CI: 20; the long run: `bash Scripts/fuzz.sh --time 300`, over
+# 10^7 executions in all, most of them the core's fast targets); --runs
+# gives each target N executions instead. Prints every target's execution
+# count and their total; any finding stops the script
 # with libFuzzer's report, and the crashing input is left in
 # BUILD_DIR/findings/ (copy it to Testing/Fuzz/regressions/<target>/ once
 # fixed). BUILD_DIR defaults to ./build-fuzz.
