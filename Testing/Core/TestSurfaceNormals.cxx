@@ -602,6 +602,43 @@ TEST(SurfaceNormalsAccuracy, ReferenceFiguresAtOneMillionTriangles)
   }
 }
 
+TEST(SurfaceNormalsAccuracy, FloatPathAgreesWithTheDoublePath)
+{
+  // Triangles of float points take the float path when well-conditioned;
+  // the same points in double take the double path. Both see exactly the
+  // same coordinates, so their normals must agree to float rounding of the
+  // weights (~1e-7 relative): 1e-6 rad, also far from the origin, where float
+  // edge differences are still correctly rounded.
+  Mesh m = Icosphere(6);
+  Jitter(m, 0.25, 17u);
+  for (const double offset : { 0.0, 1000.0 })
+  {
+    std::vector<vec3> pf;
+    for (const dvec3& p : m.points)
+    {
+      pf.push_back(vec3(p + dvec3(offset, -offset, 0.5 * offset)));
+    }
+    std::vector<dvec3> pd(pf.begin(), pf.end()); // exact
+    for (NormalWeighting w : kWeightings)
+    {
+      for (unsigned threads : { 1u, 3u })
+      {
+        const Result<double> f = RunPoints<float, double>(pf, m, w, true, threads);
+        const Result<double> d = RunPoints<double, double>(pd, m, w, true, threads);
+        ASSERT_TRUE(WellFormed(f));
+        double worst = 0.0;
+        for (std::size_t i = 0; i < pf.size(); ++i)
+        {
+          worst = std::max(worst, AngleBetween(f.normals[i], d.normals[i]));
+        }
+        EXPECT_LE(worst, 1e-6) << Describe(w, true, threads) << ", offset " << offset;
+        EXPECT_EQ(f.stats.degenerateFaces, d.stats.degenerateFaces);
+        EXPECT_EQ(f.stats.pointsWithoutNormal, d.stats.pointsWithoutNormal);
+      }
+    }
+  }
+}
+
 TEST(SurfaceNormalsAccuracy, FloatPointsOnASphere)
 {
   // Float points are off the sphere by rounding (~6e-8): the error is that
@@ -1116,7 +1153,7 @@ void ExpectBitIdenticalAcrossThreads(const Mesh& m)
     {
       const Result<float> reference = RunPoints<P, float>(points, m, w, dacc, 1);
       ASSERT_TRUE(WellFormed(reference));
-      for (unsigned threads : { 2u, 3u, 7u, 0u })
+      for (unsigned threads : { 2u, 3u, 4u, 7u, 0u })
       {
         for (int run = 0; run < (threads == 2u ? 2 : 1); ++run)
         {

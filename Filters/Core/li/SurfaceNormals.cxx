@@ -5,8 +5,17 @@
 #include "li/Vector.h"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#if (defined(__SSE2__) || defined(_M_X64)) && !defined(LI_NORMALS_PORTABLE)
+#include <emmintrin.h>
+#define LI_NORMALS_SSE2 1
+#else
+#define LI_NORMALS_SSE2 0
+#endif
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -25,14 +34,36 @@
  * adds, never in WHICH ORDER. Counts are integers, min/max are exact.
  *
  * Who adds: the faces are cut into T contiguous ranges. A point belongs to the
- * thread whose range holds the point's first face (found with one bitmap of
- * used points per thread). Thread t walks the faces from the start of its own
- * range to the end of the mesh and adds the corners of the points it owns; all
- * faces of such a point lie in that stretch. Faces with corners of several
- * owners (a thin seam when the face order is spatially coherent, as in
- * scanned, subdivided or lat-long meshes) are evaluated once per owner, every
- * other face once. Degenerate faces are counted by the thread whose range
- * holds them. Single-threaded runs skip the ownership passes entirely.
+ * thread whose range holds the point's first face: thread 0 owns every point
+ * its range uses; for t > 0 a point is t's when none of the byte maps of the
+ * points used by ranges 0..t-1 has it (one byte map per thread but the last,
+ * built in a first pass that also finds the bounding box and zeroes the
+ * sums). Pass 2: each thread adds the corners it owns in its own range, in
+ * face order, and lists the valid faces of its range with a corner of an
+ * earlier owner (the seam). Pass 3: each thread t adds its corners of the
+ * seam faces of ranges t+1, t+2, ... in that order. A point's faces all lie
+ * in its owner's range and later ones, so it gets them in increasing face
+ * order. No thread scans beyond its own range: seam faces (a thin seam when
+ * the face order is spatially coherent, as in scanned, subdivided or
+ * lat-long meshes) are evaluated once per owner, every other face once.
+ * Degenerate faces are counted by the thread whose range holds them.
+ * Single-threaded runs skip the ownership passes entirely.
+ *
+ * Per-face arithmetic: triangles of float points take a float path when the
+ * face is well-conditioned (scaled squared edge lengths in [2^-40, 2^40] and
+ * the angle between 14.5 and 165.5 degrees at corner 0, else at the corner
+ * opposite the longest edge, whose edges then give the area vector, as in
+ * the double path): float differences of
+ * float points are correctly rounded, so the edges are accurate to half an
+ * ulp whatever the face's offset, and the cross product to a few ulps. Any
+ * other face (and every face of double points, every polygon, the Angle
+ * weighting) takes the double path. The choice is a function of the face
+ * alone, so it is the same for any partition. On x86-64 the float path is
+ * written with SSE2 intrinsics (part of the x86-64 baseline), four
+ * consecutive triangles at once (one per lane, then added in face order;
+ * lanes that fail the corner-0 test redo their face alone); the portable
+ * code does the same operations in the same order and gives the same bits
+ * (GCC's ISO modes do not contract a*b+c into fused multiply-adds).
  *
  * Scale: all edges are multiplied by one power of two 2^-k (exact), k taken from
  * the finite bounding box of the points and their number (a characteristic
@@ -100,8 +131,10 @@ using glm::dvec3;
 // always do so on its own when the loop is instantiated several times).
 #if defined(__GNUC__) || defined(__clang__)
 #define LI_FORCE_INLINE inline __attribute__((always_inline))
+#define LI_NO_INLINE __attribute__((noinline))
 #else
 #define LI_FORCE_INLINE inline
+#define LI_NO_INLINE
 #endif
 
 /// Squared sine below which a face counts as collinear (as li::PlaneNormal).
@@ -142,45 +175,71 @@ void RunThreads(unsigned n, const Body& body)
   }
 }
 
+/// A reusable barrier for the n threads of one RunThreads call: spins
+/// briefly, then yields (the machine may have fewer free cores than threads).
+class SpinBarrier
+{
+public:
+  explicit SpinBarrier(unsigned n)
+    : Count(n)
+  {
+  }
+  void Wait()
+  {
+    const unsigned generation = this->Generation.load(std::memory_order_acquire);
+    if (this->Arrived.fetch_add(1, std::memory_order_acq_rel) + 1 == this->Count)
+    {
+      this->Arrived.store(0, std::memory_order_relaxed);
+      this->Generation.fetch_add(1, std::memory_order_acq_rel);
+      return;
+    }
+    for (unsigned spin = 0; this->Generation.load(std::memory_order_acquire) == generation; ++spin)
+    {
+      if (spin >= 64)
+      {
+        std::this_thread::yield();
+      }
+    }
+  }
+
+private:
+  const unsigned Count;
+  std::atomic<unsigned> Arrived{ 0 };
+  std::atomic<unsigned> Generation{ 0 };
+};
+
 /// [begin, end) of part t of n equal parts of [0, size).
 inline std::size_t PartBegin(std::size_t size, unsigned t, unsigned n)
 {
   return static_cast<std::size_t>((static_cast<unsigned long long>(size) * t) / n);
 }
 
-/// The power of two 2^-k the edges are multiplied by: 1 / (a characteristic
-/// edge length), from the finite bounding box and the number of points.
+/// Bounding box of the finite points among [begin, end), in the points' own
+/// type (min and max are exact).
 template<typename P>
-double EdgeScale(Span<const Vec3<P>> points, unsigned nThreads)
+void FiniteBox(Span<const Vec3<P>> points, std::size_t begin, std::size_t end, dvec3& lo, dvec3& hi)
 {
-  std::vector<dvec3> lo(nThreads, dvec3(std::numeric_limits<double>::infinity()));
-  std::vector<dvec3> hi(nThreads, dvec3(-std::numeric_limits<double>::infinity()));
-  RunThreads(nThreads,
-    [&](unsigned t)
-    {
-      const std::size_t b = PartBegin(points.size(), t, nThreads);
-      const std::size_t e = PartBegin(points.size(), t + 1, nThreads);
-      dvec3 l = lo[t];
-      dvec3 h = hi[t];
-      for (std::size_t i = b; i < e; ++i)
-      {
-        const dvec3 p(points[i]);
-        if (IsFinite(p))
-        {
-          l = glm::min(l, p);
-          h = glm::max(h, p);
-        }
-      }
-      lo[t] = l;
-      hi[t] = h;
-    });
-  dvec3 l = lo[0];
-  dvec3 h = hi[0];
-  for (unsigned t = 1; t < nThreads; ++t)
+  Vec3<P> l(std::numeric_limits<P>::infinity());
+  Vec3<P> h(-std::numeric_limits<P>::infinity());
+  for (std::size_t i = begin; i < end; ++i)
   {
-    l = glm::min(l, lo[t]);
-    h = glm::max(h, hi[t]);
+    const Vec3<P> p = points[i];
+    // p - p is 0 for finite components, NaN for NaN and Inf.
+    const Vec3<P> z = p - p;
+    if (z.x == P(0) && z.y == P(0) && z.z == P(0))
+    {
+      l = glm::min(l, p);
+      h = glm::max(h, p);
+    }
   }
+  lo = dvec3(l);
+  hi = dvec3(h);
+}
+
+/// The power of two 2^-k the edges are multiplied by: 1 / (a characteristic
+/// edge length), from the finite bounding box [l, h] of n points.
+double ScaleOfBox(const dvec3& l, const dvec3& h, std::size_t n)
+{
   const dvec3 extent = h - l;
   double size = MaxAbs(extent);
   if (!(size > 0.0) || !std::isfinite(size))
@@ -195,11 +254,32 @@ double EdgeScale(Span<const Vec3<P>> points, unsigned nThreads)
   }
   // A closed surface of n points over a box of this size has edges of about
   // size / sqrt(n); the exact value does not matter, only its order.
-  const double edge =
-    size / std::sqrt(static_cast<double>(std::max<std::size_t>(points.size(), 1)));
+  const double edge = size / std::sqrt(static_cast<double>(std::max<std::size_t>(n, 1)));
   int exponent = 0;
   std::frexp(edge, &exponent);
   return std::ldexp(1.0, -exponent);
+}
+
+/// ScaleOfBox of all the points, the box found on nThreads threads.
+template<typename P>
+double EdgeScale(Span<const Vec3<P>> points, unsigned nThreads)
+{
+  std::vector<dvec3> lo(nThreads), hi(nThreads);
+  RunThreads(nThreads,
+    [&](unsigned t)
+    {
+      FiniteBox(points,
+        PartBegin(points.size(), t, nThreads),
+        PartBegin(points.size(), t + 1, nThreads),
+        lo[t],
+        hi[t]);
+    });
+  for (unsigned t = 1; t < nThreads; ++t)
+  {
+    lo[0] = glm::min(lo[0], lo[t]);
+    hi[0] = glm::max(hi[0], hi[t]);
+  }
+  return ScaleOfBox(lo[0], hi[0], points.size());
 }
 
 /// Unit vector along c, where c2 = c.c > 0 (SafeNormalize outside the range
@@ -436,146 +516,659 @@ inline bool IdsInRange(const std::int64_t* ids, std::int64_t n, std::uint64_t si
   return true;
 }
 
-/// Owner of points used by no topologically valid face.
-constexpr std::uint8_t kNoOwner = 255;
-/// Most threads of the parallel path (owners are bytes).
+/// Most threads of the parallel path.
 constexpr unsigned kMaxThreads = 254;
 
-/**
- * Adds the weighted corner normals of faces [begin, number of faces) to
- * acc[v] for the points v with owner[v] == self (every point when All), in
- * increasing face order, and counts the degenerate faces among [begin, ownEnd),
- * the thread's own faces (so each face is counted by exactly one thread).
- * Faces after ownEnd are evaluated only when they have an owned corner.
- */
-template<typename P, typename A, NormalWeighting W, bool All>
-std::size_t AccumulateFaces(Span<const Vec3<P>> points,
-  const PolygonCells& cells,
-  double scale,
-  std::size_t begin,
-  std::size_t ownEnd,
-  const std::uint8_t* owner,
-  std::uint8_t self,
-  Vec3<A>* acc)
+/// The float fast path for triangles of float points: the squared edge
+/// lengths, scaled by the exact power of two scale^2, must lie in
+/// [2^-40, 2^40] (within 2^20 of the characteristic edge), so products of
+/// three and their inverses stay far inside float's normal range, and the
+/// squared sine of the angle at corner 0 (else at the corner opposite the
+/// longest edge) must exceed 1/16 (angle between 14.5 and 165.5 degrees), so
+/// the float cross product of that corner's edges is accurate to a few ulps (float differences of
+/// float points are correctly rounded, whatever the offset of the face). Any other triangle takes
+/// the double path.
+constexpr float kFastLow = 0x1p-40f;
+constexpr float kFastHigh = 0x1p40f;
+constexpr float kFastSine2 = 0.0625f;
+
+#if LI_NORMALS_SSE2
+/// (x, y, z, 0) from three floats (reads exactly those 12 bytes).
+LI_FORCE_INLINE __m128 Load3(const float* p) noexcept
 {
-  // Weights of unscaled float edges, brought to the scaled units.
-  const double weightScale = kScaleEdges<P> ? 1.0
-    : W == NormalWeighting::Area            ? scale * scale
-    : W == NormalWeighting::Max             ? 1.0 / (scale * scale)
-                                            : 1.0;
-  const std::uint64_t nPoints = points.size();
-  const std::size_t nFaces = cells.Size();
-  const std::int64_t* off = cells.offsets.data();
-  const std::int64_t* conn = cells.connectivity.data();
-  const std::uint64_t connSize = cells.connectivity.size();
-  const Vec3<P>* pts = points.data();
-  std::size_t degenerate = 0;
-  const auto owned = [owner, self](std::int64_t id)
+  // An unaligned 8-byte load (GCC and Clang declare it with an unaligned,
+  // may-alias type).
+  const __m128 xy = _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
+  return _mm_movelh_ps(xy, _mm_load_ss(p + 2));
+}
+
+/// (a x b) * s in the x, y, z lanes (as glm::cross, then the scaling).
+LI_FORCE_INLINE __m128 Cross3(__m128 a, __m128 b, __m128 s) noexcept
+{
+  return _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(_mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)),
+                                 _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2))),
+                      _mm_mul_ps(_mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2)),
+                        _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1)))),
+    s);
+}
+
+/// (x*x + y*y) + z*z in lane 0 (as glm::dot).
+LI_FORCE_INLINE __m128 Dot3(__m128 c) noexcept
+{
+  const __m128 cc = _mm_mul_ps(c, c);
+  return _mm_add_ss(_mm_add_ss(cc, _mm_shuffle_ps(cc, cc, _MM_SHUFFLE(1, 1, 1, 1))),
+    _mm_shuffle_ps(cc, cc, _MM_SHUFFLE(2, 2, 2, 2)));
+}
+
+/// a += w (x, y, z lanes), float sums.
+LI_FORCE_INLINE void Add3(Vec3<float>& a, __m128 w) noexcept
+{
+  float* p = &a.x;
+  const __m128 s = _mm_add_ps(Load3(p), w);
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(p), _mm_castps_si128(s));
+  _mm_store_ss(p + 2, _mm_movehl_ps(s, s));
+}
+
+/// a += w (x, y, z lanes), double sums.
+LI_FORCE_INLINE void Add3(Vec3<double>& a, __m128 w) noexcept
+{
+  double* p = &a.x;
+  _mm_storeu_pd(p, _mm_add_pd(_mm_loadu_pd(p), _mm_cvtps_pd(w)));
+  _mm_store_sd(p + 2, _mm_add_sd(_mm_load_sd(p + 2), _mm_cvtps_pd(_mm_movehl_ps(w, w))));
+}
+#endif
+
+/// a += w for a weight of the double or the portable float path.
+template<typename A, typename T>
+LI_FORCE_INLINE void Add3(Vec3<A>& a, const Vec3<T>& w) noexcept
+{
+  a += Vec3<A>(w);
+}
+
+/// The per-face arithmetic of PointNormals: one function of the face's points
+/// (and of the call's scale), the same for every thread.
+template<typename P, NormalWeighting W>
+struct FaceKernel
+{
+  Span<const Vec3<P>> points;
+  const std::int64_t* off;
+  const std::int64_t* conn;
+  std::uint64_t connSize;
+  double scale;
+  double weightScale; ///< brings unscaled float-point weights to scaled units
+  float scale2;       ///< scale^2 as a float (fast path only)
+  bool fast;          ///< the float fast path is usable (scale^2 is a normal float)
+
+  static constexpr bool kHasFastPath = std::is_same<P, float>::value && W != NormalWeighting::Angle;
+
+  /**
+   * Evaluates face f: calls add(id, weight) for its corners with owned(id),
+   * in cell order, and returns true; returns false (adding nothing) for a
+   * degenerate face. *allOwned is set to whether every corner was owned.
+   */
+  template<typename Owned, typename Add>
+  LI_FORCE_INLINE bool Face(std::size_t f, const Owned& owned, const Add& add, bool* allOwned) const
   {
-    if constexpr (All)
+    const std::int64_t begin = this->off[f];
+    const std::int64_t end = this->off[f + 1];
+    const std::uint64_t nPoints = this->points.size();
+    if (end - begin == 3 && begin >= 0 && static_cast<std::uint64_t>(end) <= this->connSize)
     {
-      (void)owner, (void)self, (void)id;
-      return true;
-    }
-    else
-    {
-      return owner[id] == self;
-    }
-  };
-  const auto add = [acc](std::int64_t id, const dvec3& w)
-  {
-    Vec3<A>& a = acc[id];
-    a += Vec3<A>(w);
-  };
-  for (std::size_t f = begin; f < nFaces; ++f)
-  {
-    const bool own = All || f < ownEnd;
-    const std::int64_t n = FaceSize(off, f, connSize);
-    const std::int64_t* ids = conn + off[f];
-    if (n == 3)
-    {
+      const std::int64_t* ids = this->conn + begin;
       const std::int64_t i0 = ids[0];
       const std::int64_t i1 = ids[1];
       const std::int64_t i2 = ids[2];
       if (static_cast<std::uint64_t>(i0) >= nPoints || static_cast<std::uint64_t>(i1) >= nPoints ||
         static_cast<std::uint64_t>(i2) >= nPoints)
       {
-        degenerate += own ? 1 : 0;
-        continue;
+        return false;
       }
       const bool o0 = owned(i0);
       const bool o1 = owned(i1);
       const bool o2 = owned(i2);
-      const bool any = o0 || o1 || o2;
-      if (!any && !own)
+      *allOwned = o0 && o1 && o2;
+      if constexpr (kHasFastPath)
       {
-        continue;
+        if (this->FastTriangle(i0, i1, i2, o0, o1, o2, add))
+        {
+          return true;
+        }
       }
-      Triangle t;
-      if (!MakeTriangle<kScaleEdges<P>>(dvec3(pts[i0]), dvec3(pts[i1]), dvec3(pts[i2]), scale, t))
+      return this->DoubleTriangle(i0, i1, i2, o0, o1, o2, add);
+    }
+    return this->Polygon(begin, end, owned, add, allOwned);
+  }
+
+  /// The float path; false when the face needs the double path (it then
+  /// adds nothing). The SSE2 code (every x86-64 CPU has SSE2) and the
+  /// portable code do the same float operations in the same order, lane by
+  /// lane, so they give the same bits.
+  template<typename Add>
+  LI_FORCE_INLINE bool FastTriangle(std::int64_t i0,
+    std::int64_t i1,
+    std::int64_t i2,
+    bool o0,
+    bool o1,
+    bool o2,
+    const Add& add) const
+  {
+    if (!this->fast)
+    {
+      return false;
+    }
+    const float* pts = reinterpret_cast<const float*>(this->points.data());
+#if LI_NORMALS_SSE2
+    const __m128 p0 = Load3(pts + 3 * i0);
+    const __m128 p1 = Load3(pts + 3 * i1);
+    const __m128 p2 = Load3(pts + 3 * i2);
+    const __m128 e0 = _mm_sub_ps(p2, p1);
+    const __m128 e1 = _mm_sub_ps(p0, p2);
+    const __m128 e2 = _mm_sub_ps(p1, p0);
+    const __m128 s2 = _mm_set1_ps(this->scale2);
+    // L = (L0, L1, L2, 0), each (x*x + y*y) + z*z, then scaled.
+    const __m128 q0 = _mm_mul_ps(e0, e0);
+    const __m128 q1 = _mm_mul_ps(e1, e1);
+    const __m128 q2 = _mm_mul_ps(e2, e2);
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 t0 = _mm_unpacklo_ps(q0, q1);   // q0x q1x q0y q1y
+    const __m128 t1 = _mm_unpackhi_ps(q0, q1);   // q0z q1z 0 0
+    const __m128 t2 = _mm_unpacklo_ps(q2, zero); // q2x 0 q2y 0
+    const __m128 t3 = _mm_unpackhi_ps(q2, zero); // q2z 0 0 0
+    const __m128 L = _mm_mul_ps(
+      _mm_add_ps(_mm_add_ps(_mm_movelh_ps(t0, t2), _mm_movehl_ps(t2, t0)), _mm_movelh_ps(t1, t3)),
+      s2);
+    // c = e1 x e2, scaled; c2 = (cx*cx + cy*cy) + cz*cz.
+    __m128 c = Cross3(e1, e2, s2);
+    __m128 c2 = Dot3(c);
+    const __m128 L1 = _mm_shuffle_ps(L, L, _MM_SHUFFLE(1, 1, 1, 1));
+    const __m128 L2 = _mm_shuffle_ps(L, L, _MM_SHUFFLE(2, 2, 2, 2));
+    // False for NaN/Inf coordinates (comparisons with NaN fail).
+    const int inRange = _mm_movemask_ps(
+      _mm_and_ps(_mm_cmpge_ps(L, _mm_set1_ps(kFastLow)), _mm_cmple_ps(L, _mm_set1_ps(kFastHigh))));
+    if ((inRange & 7) != 7)
+    {
+      return false;
+    }
+    if (!_mm_comigt_ss(c2, _mm_mul_ss(_mm_set_ss(kFastSine2), _mm_mul_ss(L1, L2))))
+    {
+      // The best-conditioned pair: the two shortest edges.
+      const float l0 = _mm_cvtss_f32(L);
+      const float l1 = _mm_cvtss_f32(L1);
+      const float l2 = _mm_cvtss_f32(L2);
+      if (l0 >= l1 && l0 >= l2)
       {
-        degenerate += own ? 1 : 0;
-        continue;
+        return false;
       }
-      if (!any)
+      const bool k1 = l1 >= l2;
+      c = k1 ? Cross3(e2, e0, s2) : Cross3(e0, e1, s2);
+      c2 = Dot3(c);
+      const float la = k1 ? l2 : l0;
+      const float lb = k1 ? l0 : l1;
+      if (!(_mm_cvtss_f32(c2) > kFastSine2 * (la * lb)))
       {
-        continue;
+        return false;
       }
-      dvec3 w[3];
-      TriangleCorners<W>(t, weightScale, w);
+    }
+    if constexpr (W == NormalWeighting::Max)
+    {
+      // c / (La Lb) at each corner with one division:
+      // 1 / (L1 L2) = L0 / (L0 L1 L2).
+      const __m128 inv = _mm_div_ss(_mm_set_ss(1.0f), _mm_mul_ss(_mm_mul_ss(L, L1), L2));
+      const __m128 u = _mm_mul_ps(c, _mm_shuffle_ps(inv, inv, 0));
       if (o0)
       {
-        add(i0, w[0]);
+        add(i0, _mm_mul_ps(u, _mm_shuffle_ps(L, L, 0)));
       }
       if (o1)
       {
-        add(i1, w[1]);
+        add(i1, _mm_mul_ps(u, L1));
       }
       if (o2)
       {
-        add(i2, w[2]);
+        add(i2, _mm_mul_ps(u, L2));
       }
-      continue;
     }
-    if (n < 3 || !IdsInRange(ids, n, nPoints))
+    else
     {
-      degenerate += own ? 1 : 0;
-      continue;
+      __m128 w;
+      if constexpr (W == NormalWeighting::Area)
+      {
+        w = _mm_mul_ps(_mm_set1_ps(0.5f), c);
+      }
+      else
+      {
+        const __m128 r = _mm_div_ss(_mm_set_ss(1.0f), _mm_sqrt_ss(c2));
+        w = _mm_mul_ps(c, _mm_shuffle_ps(r, r, 0));
+      }
+      if (o0)
+      {
+        add(i0, w);
+      }
+      if (o1)
+      {
+        add(i1, w);
+      }
+      if (o2)
+      {
+        add(i2, w);
+      }
     }
-    bool any = false;
-    for (std::int64_t i = 0; i < n && !any; ++i)
+    return true;
+#else
+    const glm::vec3 p0 = glm::make_vec3(pts + 3 * i0);
+    const glm::vec3 p1 = glm::make_vec3(pts + 3 * i1);
+    const glm::vec3 p2 = glm::make_vec3(pts + 3 * i2);
+    const glm::vec3 e0 = p2 - p1;
+    const glm::vec3 e1 = p0 - p2;
+    const glm::vec3 e2 = p1 - p0;
+    const float s2 = this->scale2;
+    const float L0 = glm::dot(e0, e0) * s2;
+    const float L1 = glm::dot(e1, e1) * s2;
+    const float L2 = glm::dot(e2, e2) * s2;
+    glm::vec3 c = glm::cross(e1, e2) * s2;
+    float c2 = glm::dot(c, c);
+    // False for NaN/Inf coordinates (comparisons with NaN fail).
+    const bool inRange = (L0 >= kFastLow) & (L0 <= kFastHigh) & (L1 >= kFastLow) &
+      (L1 <= kFastHigh) & (L2 >= kFastLow) & (L2 <= kFastHigh);
+    if (!inRange)
     {
-      any = owned(ids[i]);
+      return false;
     }
-    if (!any && !own)
+    if (!(c2 > kFastSine2 * (L1 * L2)))
     {
-      continue;
+      // The best-conditioned pair: the two shortest edges.
+      if (L0 >= L1 && L0 >= L2)
+      {
+        return false;
+      }
+      const bool k1 = L1 >= L2;
+      c = (k1 ? glm::cross(e2, e0) : glm::cross(e0, e1)) * s2;
+      c2 = glm::dot(c, c);
+      const float la = k1 ? L2 : L0;
+      const float lb = k1 ? L0 : L1;
+      if (!(c2 > kFastSine2 * (la * lb)))
+      {
+        return false;
+      }
+    }
+    if constexpr (W == NormalWeighting::Max)
+    {
+      const glm::vec3 u = c * (1.0f / (L0 * L1 * L2));
+      if (o0)
+      {
+        add(i0, u * L0);
+      }
+      if (o1)
+      {
+        add(i1, u * L1);
+      }
+      if (o2)
+      {
+        add(i2, u * L2);
+      }
+    }
+    else
+    {
+      const glm::vec3 w = W == NormalWeighting::Area ? 0.5f * c : c * (1.0f / std::sqrt(c2));
+      if (o0)
+      {
+        add(i0, w);
+      }
+      if (o1)
+      {
+        add(i1, w);
+      }
+      if (o2)
+      {
+        add(i2, w);
+      }
+    }
+    return true;
+#endif
+  }
+
+  /// The double path (out of line: it keeps the fast loop small).
+  template<typename Add>
+  LI_NO_INLINE bool DoubleTriangle(std::int64_t i0,
+    std::int64_t i1,
+    std::int64_t i2,
+    bool o0,
+    bool o1,
+    bool o2,
+    const Add& add) const
+  {
+    const Vec3<P>* pts = this->points.data();
+    li::Triangle t;
+    if (!MakeTriangle<kScaleEdges<P>>(
+          dvec3(pts[i0]), dvec3(pts[i1]), dvec3(pts[i2]), this->scale, t))
+    {
+      return false;
+    }
+    dvec3 w[3];
+    TriangleCorners<W>(t, this->weightScale, w);
+    if (o0)
+    {
+      add(i0, w[0]);
+    }
+    if (o1)
+    {
+      add(i1, w[1]);
+    }
+    if (o2)
+    {
+      add(i2, w[2]);
+    }
+    return true;
+  }
+
+  template<typename Owned, typename Add>
+  LI_NO_INLINE bool Polygon(std::int64_t begin,
+    std::int64_t end,
+    const Owned& owned,
+    const Add& add,
+    bool* allOwned) const
+  {
+    if (begin < 0 || end < begin || static_cast<std::uint64_t>(end) > this->connSize)
+    {
+      return false; // unusable offsets
+    }
+    const std::int64_t n = end - begin;
+    const std::int64_t* ids = this->conn + begin;
+    if (n < 3 || !IdsInRange(ids, n, this->points.size()))
+    {
+      return false;
     }
     dvec3 c;
     double c2 = 0.0;
-    if (!MakePolygon(points, ids, n, scale, c, c2))
+    if (!MakePolygon(this->points, ids, n, this->scale, c, c2))
     {
-      degenerate += own ? 1 : 0;
-      continue;
+      return false;
     }
-    if (!any)
-    {
-      continue;
-    }
+    const Vec3<P>* pts = this->points.data();
     const dvec3 unit = UnitFromSquared(c, c2);
+    bool all = true;
     for (std::int64_t i = 0; i < n; ++i)
     {
       if (!owned(ids[i]))
       {
+        all = false;
         continue;
       }
       const dvec3 q(pts[ids[i]]);
       const dvec3 qPrev(pts[ids[i == 0 ? n - 1 : i - 1]]);
       const dvec3 qNext(pts[ids[i + 1 == n ? 0 : i + 1]]);
-      add(ids[i], PolygonCorner<W>(qPrev, q, qNext, scale, c, unit));
+      add(ids[i], PolygonCorner<W>(qPrev, q, qNext, this->scale, c, unit));
+    }
+    *allOwned = all;
+    return true;
+  }
+};
+
+/// Whether map k says point v is used (maps of `words` bytes, one after the
+/// other; bytes, not bits: setting one is a plain store, where or-ing bits
+/// into a word would chain the faces through memory).
+LI_FORCE_INLINE bool UsedBy(const std::uint8_t* bits, std::size_t words, unsigned k, std::int64_t v)
+{
+  return bits[k * words + static_cast<std::size_t>(v)] != 0;
+}
+
+/// Ownership tests. A point is owned by the first thread whose face range
+/// uses it (byte map k: the points used by range k, for k < threads - 1), by the
+/// last thread if no earlier range uses it.
+struct OwnAll
+{
+  LI_FORCE_INLINE bool operator()(std::int64_t) const { return true; }
+};
+/// Owned by thread t, for a face of t's own range (which uses the point):
+/// no earlier range uses it.
+struct OwnUnlessEarlier
+{
+  const std::uint8_t* bits;
+  std::size_t words;
+  unsigned t;
+  LI_FORCE_INLINE bool operator()(std::int64_t v) const
+  {
+    for (unsigned k = 0; k < this->t; ++k)
+    {
+      if (UsedBy(this->bits, this->words, k, v))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+/// Owned by thread t < threads - 1, for a face of a later range: range t uses
+/// it and no earlier range does.
+struct OwnExactly
+{
+  const std::uint8_t* bits;
+  std::size_t words;
+  unsigned t;
+  LI_FORCE_INLINE bool operator()(std::int64_t v) const
+  {
+    return UsedBy(this->bits, this->words, this->t, v) &&
+      OwnUnlessEarlier{ this->bits, this->words, this->t }(v);
+  }
+};
+
+/**
+ * Adds the weighted corner normals of faces [begin, end) to acc for the
+ * corners owned(id), in increasing face order, and returns the number of
+ * degenerate faces among them. With seam non-null, appends every valid face
+ * with a corner not owned (its other owners add it later).
+ */
+#if LI_NORMALS_SSE2
+/**
+ * Faces f .. f+3 of a range, four float-path triangles at once (one per SSE
+ * lane; each lane does the operations of FaceKernel::FastTriangle in the same
+ * order, so the bits are the same). The faces are then added in order; a
+ * face that is not a float-path triangle goes through kernel.Face alone.
+ */
+template<typename P, NormalWeighting W, typename Owned, typename Add>
+LI_FORCE_INLINE void FourFaces(const FaceKernel<P, W>& k,
+  std::size_t f,
+  const Owned& owned,
+  const Add& add,
+  std::size_t& degenerate,
+  std::vector<std::size_t>* seam)
+{
+  const std::int64_t* o = k.off + f;
+  const std::uint64_t nPoints = k.points.size();
+  int ok = 0; // lanes on the float path
+  __m128 w[3][4];
+  std::int64_t ids[12];
+  const std::int64_t b0 = o[0];
+  if (o[1] - b0 == 3 && o[2] - o[1] == 3 && o[3] - o[2] == 3 && o[4] - o[3] == 3 && b0 >= 0 &&
+    static_cast<std::uint64_t>(o[4]) <= k.connSize)
+  {
+    const std::int64_t* c = k.conn + b0;
+    bool inRange = true;
+    for (int i = 0; i < 12; ++i)
+    {
+      ids[i] = c[i];
+      inRange &= static_cast<std::uint64_t>(c[i]) < nPoints;
+    }
+    if (inRange)
+    {
+      const float* pts = reinterpret_cast<const float*>(k.points.data());
+      __m128 X[3], Y[3], Z[3];
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        __m128 r0 = Load3(pts + 3 * ids[corner]);
+        __m128 r1 = Load3(pts + 3 * ids[3 + corner]);
+        __m128 r2 = Load3(pts + 3 * ids[6 + corner]);
+        __m128 r3 = Load3(pts + 3 * ids[9 + corner]);
+        _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+        X[corner] = r0;
+        Y[corner] = r1;
+        Z[corner] = r2;
+      }
+      const __m128 s2 = _mm_set1_ps(k.scale2);
+      // e0 = p2 - p1, e1 = p0 - p2, e2 = p1 - p0.
+      const __m128 e0x = _mm_sub_ps(X[2], X[1]), e0y = _mm_sub_ps(Y[2], Y[1]),
+                   e0z = _mm_sub_ps(Z[2], Z[1]);
+      const __m128 e1x = _mm_sub_ps(X[0], X[2]), e1y = _mm_sub_ps(Y[0], Y[2]),
+                   e1z = _mm_sub_ps(Z[0], Z[2]);
+      const __m128 e2x = _mm_sub_ps(X[1], X[0]), e2y = _mm_sub_ps(Y[1], Y[0]),
+                   e2z = _mm_sub_ps(Z[1], Z[0]);
+      const auto dot = [](__m128 x, __m128 y, __m128 z)
+      { return _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z)); };
+      const __m128 L0 = _mm_mul_ps(dot(e0x, e0y, e0z), s2);
+      const __m128 L1 = _mm_mul_ps(dot(e1x, e1y, e1z), s2);
+      const __m128 L2 = _mm_mul_ps(dot(e2x, e2y, e2z), s2);
+      const __m128 cx = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(e1y, e2z), _mm_mul_ps(e1z, e2y)), s2);
+      const __m128 cy = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(e1z, e2x), _mm_mul_ps(e1x, e2z)), s2);
+      const __m128 cz = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(e1x, e2y), _mm_mul_ps(e1y, e2x)), s2);
+      const __m128 c2 = dot(cx, cy, cz);
+      const __m128 lo = _mm_set1_ps(kFastLow);
+      const __m128 hi = _mm_set1_ps(kFastHigh);
+      const __m128 good =
+        _mm_and_ps(_mm_and_ps(_mm_and_ps(_mm_cmpge_ps(L0, lo), _mm_cmple_ps(L0, hi)),
+                     _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(L1, lo), _mm_cmple_ps(L1, hi)),
+                       _mm_and_ps(_mm_cmpge_ps(L2, lo), _mm_cmple_ps(L2, hi)))),
+          _mm_cmpgt_ps(c2, _mm_mul_ps(_mm_set1_ps(kFastSine2), _mm_mul_ps(L1, L2))));
+      ok = _mm_movemask_ps(good);
+      if (ok != 0)
+      {
+        __m128 wx[3], wy[3], wz[3];
+        if constexpr (W == NormalWeighting::Max)
+        {
+          const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_mul_ps(_mm_mul_ps(L0, L1), L2));
+          const __m128 ux = _mm_mul_ps(cx, inv), uy = _mm_mul_ps(cy, inv), uz = _mm_mul_ps(cz, inv);
+          const __m128 L[3] = { L0, L1, L2 };
+          for (int corner = 0; corner < 3; ++corner)
+          {
+            wx[corner] = _mm_mul_ps(ux, L[corner]);
+            wy[corner] = _mm_mul_ps(uy, L[corner]);
+            wz[corner] = _mm_mul_ps(uz, L[corner]);
+          }
+        }
+        else
+        {
+          __m128 r;
+          if constexpr (W == NormalWeighting::Area)
+          {
+            r = _mm_set1_ps(0.5f);
+            wx[0] = _mm_mul_ps(r, cx);
+            wy[0] = _mm_mul_ps(r, cy);
+            wz[0] = _mm_mul_ps(r, cz);
+          }
+          else
+          {
+            r = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(c2));
+            wx[0] = _mm_mul_ps(cx, r);
+            wy[0] = _mm_mul_ps(cy, r);
+            wz[0] = _mm_mul_ps(cz, r);
+          }
+          for (int corner = 1; corner < 3; ++corner)
+          {
+            wx[corner] = wx[0];
+            wy[corner] = wy[0];
+            wz[corner] = wz[0];
+          }
+        }
+        for (int corner = 0; corner < 3; ++corner)
+        {
+          __m128 r0 = wx[corner], r1 = wy[corner], r2 = wz[corner], r3 = _mm_setzero_ps();
+          _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+          w[corner][0] = r0;
+          w[corner][1] = r1;
+          w[corner][2] = r2;
+          w[corner][3] = r3;
+        }
+      }
+    }
+  }
+  for (int j = 0; j < 4; ++j)
+  {
+    bool allOwned = true;
+    if ((ok >> j) & 1)
+    {
+      const std::int64_t* id = ids + 3 * j;
+      const bool o0 = owned(id[0]);
+      const bool o1 = owned(id[1]);
+      const bool o2 = owned(id[2]);
+      allOwned = o0 && o1 && o2;
+      if (o0)
+      {
+        add(id[0], w[0][j]);
+      }
+      if (o1)
+      {
+        add(id[1], w[1][j]);
+      }
+      if (o2)
+      {
+        add(id[2], w[2][j]);
+      }
+    }
+    else if (!k.Face(f + j, owned, add, &allOwned))
+    {
+      ++degenerate;
+      continue;
+    }
+    if (seam && !allOwned)
+    {
+      seam->push_back(f + j);
+    }
+  }
+}
+#endif
+
+template<typename A, typename Kernel, typename Owned>
+std::size_t AccumulateRange(const Kernel& kernel,
+  std::size_t begin,
+  std::size_t end,
+  const Owned& owned,
+  Vec3<A>* acc,
+  std::vector<std::size_t>* seam)
+{
+  std::size_t degenerate = 0;
+  const Kernel k = kernel; // a local copy: its fields stay in registers
+  const auto add = [acc](std::int64_t id, const auto& w) { Add3(acc[id], w); };
+  std::size_t f = begin;
+#if LI_NORMALS_SSE2
+  if constexpr (Kernel::kHasFastPath)
+  {
+    if (k.fast)
+    {
+      for (; f + 4 <= end; f += 4)
+      {
+        FourFaces(k, f, owned, add, degenerate, seam);
+      }
+    }
+  }
+#endif
+  for (; f < end; ++f)
+  {
+    bool allOwned = true;
+    if (!k.Face(f, owned, add, &allOwned))
+    {
+      ++degenerate;
+    }
+    else if (seam && !allOwned)
+    {
+      seam->push_back(f);
     }
   }
   return degenerate;
+}
+
+/// Adds the corners owned(id) of the listed (valid) faces, in list order.
+template<typename A, typename Kernel, typename Owned>
+void AccumulateList(const Kernel& kernel,
+  const std::vector<std::size_t>& faces,
+  const Owned& owned,
+  Vec3<A>* acc)
+{
+  const auto add = [acc](std::int64_t id, const auto& w) { Add3(acc[id], w); };
+  const Kernel k = kernel;
+  for (const std::size_t f : faces)
+  {
+    bool allOwned = true;
+    k.Face(f, owned, add, &allOwned);
+  }
 }
 
 template<typename A, typename N>
@@ -646,7 +1239,6 @@ NormalsStatistics PointNormalsImpl(Span<const Vec3<P>> points,
   const std::size_t nFaces = cells.Size();
   const unsigned nThreads =
     std::min(kMaxThreads, ResolveThreads(requestedThreads, std::max(nPoints, nFaces)));
-  const double scale = EdgeScale(points, nThreads);
   std::uint8_t* valid = pointValid.size() == nPoints ? pointValid.data() : nullptr;
   // Accumulate straight into the output when the types agree, else into a
   // scratch array (left uninitialized: zeroing it is its first touch).
@@ -666,91 +1258,132 @@ NormalsStatistics PointNormalsImpl(Span<const Vec3<P>> points,
     }
     acc = sums.data();
   }
+  FaceKernel<P, W> kernel;
+  kernel.points = points;
+  kernel.off = cells.offsets.data();
+  kernel.conn = cells.connectivity.data();
+  kernel.connSize = cells.connectivity.size();
+  const auto setScale = [](FaceKernel<P, W>& kernel, double scale)
+  {
+    kernel.scale = scale;
+    kernel.weightScale = kScaleEdges<P> ? 1.0
+      : W == NormalWeighting::Area      ? scale * scale
+      : W == NormalWeighting::Max       ? 1.0 / (scale * scale)
+                                        : 1.0;
+    // scale = 2^-k; the fast path needs scale^2 and the unscaled squared
+    // lengths it admits (2^(2k +- 40)) well inside float's normal range.
+    int exponent = 0;
+    std::frexp(scale, &exponent);
+    kernel.fast = exponent >= -30 && exponent <= 30;
+    kernel.scale2 = kernel.fast ? static_cast<float>(scale * scale) : 1.0f;
+  };
   if (nThreads == 1)
   {
+    setScale(kernel, EdgeScale(points, 1));
     std::fill(acc, acc + nPoints, Vec3<A>(A(0)));
-    stats.degenerateFaces =
-      AccumulateFaces<P, A, W, true>(points, cells, scale, 0, nFaces, nullptr, 0, acc);
+    stats.degenerateFaces = AccumulateRange<A>(kernel, 0, nFaces, OwnAll{}, acc, nullptr);
     stats.pointsWithoutNormal =
       NormalizeRange<A, N>(acc, 0, static_cast<std::int64_t>(nPoints), pointNormals.data(), valid);
     return stats;
   }
 
-  // 1. Which thread's faces use each point: one bitmap per thread.
-  const std::size_t words = (nPoints + 63) / 64;
-  std::vector<std::uint64_t>& used = ws.usedBits;
-  used.assign(static_cast<std::size_t>(nThreads) * words, 0);
-  const std::int64_t* off = cells.offsets.data();
-  const std::int64_t* conn = cells.connectivity.data();
-  const std::uint64_t connSize = cells.connectivity.size();
-  RunThreads(nThreads,
-    [&](unsigned t)
-    {
-      std::uint64_t* bits = used.data() + static_cast<std::size_t>(t) * words;
-      for (std::size_t f = PartBegin(nFaces, t, nThreads); f < PartBegin(nFaces, t + 1, nThreads);
-           ++f)
-      {
-        const std::int64_t n = FaceSize(off, f, connSize);
-        const std::int64_t* ids = conn + off[f];
-        if (n < 3 || !IdsInRange(ids, n, nPoints))
-        {
-          continue;
-        }
-        for (std::int64_t i = 0; i < n; ++i)
-        {
-          const std::uint64_t id = static_cast<std::uint64_t>(ids[i]);
-          bits[id >> 6] |= std::uint64_t(1) << (id & 63);
-        }
-      }
-    });
-  // 2. A point's owner is the thread holding its first face; zero the sums.
-  std::vector<std::uint8_t>& owner = ws.owners;
-  if (owner.size() < nPoints)
+  // 1. In parallel: the bounding box (for the scale), one byte map per thread
+  // but the last of the points its face range uses, and (last thread) the
+  // zeroed sums.
+  const std::size_t words = nPoints;
+  std::vector<std::uint8_t>& used = ws.usedPoints;
+  if (used.size() < static_cast<std::size_t>(nThreads - 1) * words)
   {
-    owner.resize(nPoints);
+    used.resize(static_cast<std::size_t>(nThreads - 1) * words);
   }
+  std::uint8_t* bits = used.data();
+  std::vector<dvec3> lo(nThreads), hi(nThreads);
+  std::vector<std::vector<std::size_t>>& seams = ws.seamFaces;
+  seams.resize(std::max<std::size_t>(seams.size(), nThreads));
+  std::vector<std::size_t> degenerate(nThreads, 0);
+  std::vector<std::size_t> missing(nThreads, 0);
+  // One team of threads for the four passes, with a barrier between them
+  // (starting threads per pass costs more than the passes on busy machines).
+  SpinBarrier barrier(nThreads);
+  // Face ranges: thread 0 checks no owners (it owns every point it meets),
+  // so it gets 10% more faces. Only speed depends on the partition.
+  const auto FaceBegin = [nFaces, nThreads](unsigned t) -> std::size_t
+  {
+    if (t >= nThreads)
+    {
+      return nFaces;
+    }
+    const unsigned long long units = 10ull * nThreads + 1;
+    const unsigned long long before = t == 0 ? 0 : 10ull * t + 1;
+    return static_cast<std::size_t>((static_cast<unsigned long long>(nFaces) * before) / units);
+  };
   RunThreads(nThreads,
     [&](unsigned t)
     {
-      const std::size_t lo = PartBegin(nPoints, t, nThreads);
-      const std::size_t hi = PartBegin(nPoints, t + 1, nThreads);
-      for (std::size_t v = lo; v < hi; ++v)
+      FiniteBox(
+        points, PartBegin(nPoints, t, nThreads), PartBegin(nPoints, t + 1, nThreads), lo[t], hi[t]);
+      if (t + 1 == nThreads)
       {
-        std::uint8_t o = kNoOwner;
-        for (unsigned k = 0; k < nThreads; ++k)
+        // The last thread has no map to build: it zeroes the sums.
+        std::fill(acc, acc + nPoints, Vec3<A>(A(0)));
+      }
+      else
+      {
+        std::uint8_t* mine = bits + static_cast<std::size_t>(t) * words;
+        std::fill(mine, mine + words, std::uint8_t(0));
+        const std::int64_t* off = kernel.off;
+        const std::int64_t* conn = kernel.conn;
+        for (std::size_t f = FaceBegin(t); f < FaceBegin(t + 1); ++f)
         {
-          if ((used[k * words + (v >> 6)] >> (v & 63)) & 1u)
+          const std::int64_t n = FaceSize(off, f, kernel.connSize);
+          const std::int64_t* ids = conn + off[f];
+          if (n < 3 || !IdsInRange(ids, n, nPoints))
           {
-            o = static_cast<std::uint8_t>(k);
-            break;
+            continue;
+          }
+          for (std::int64_t i = 0; i < n; ++i)
+          {
+            mine[static_cast<std::size_t>(ids[i])] = 1;
           }
         }
-        owner[v] = o;
       }
-      std::fill(acc + lo, acc + hi, Vec3<A>(A(0)));
-    });
-  // 3. Each thread adds the corners it owns, from its first face to the last.
-  std::vector<std::size_t> degenerate(nThreads, 0);
-  RunThreads(nThreads,
-    [&](unsigned t)
-    {
-      degenerate[t] = AccumulateFaces<P, A, W, false>(points,
-        cells,
-        scale,
-        PartBegin(nFaces, t, nThreads),
-        PartBegin(nFaces, t + 1, nThreads),
-        owner.data(),
-        static_cast<std::uint8_t>(t),
-        acc);
-    });
-  // 4. Normalize (any partition: each point is independent).
-  std::vector<std::size_t> missing(nThreads, 0);
-  RunThreads(nThreads,
-    [&](unsigned t)
-    {
-      const std::int64_t lo = static_cast<std::int64_t>(PartBegin(nPoints, t, nThreads));
-      const std::int64_t hi = static_cast<std::int64_t>(PartBegin(nPoints, t + 1, nThreads));
-      missing[t] = NormalizeRange<A, N>(acc + lo, lo, hi, pointNormals.data(), valid);
+      barrier.Wait();
+      // Every thread forms the same scale from the same boxes.
+      dvec3 l = lo[0];
+      dvec3 h = hi[0];
+      for (unsigned k = 1; k < nThreads; ++k)
+      {
+        l = glm::min(l, lo[k]);
+        h = glm::max(h, hi[k]);
+      }
+      FaceKernel<P, W> mineKernel = kernel;
+      setScale(mineKernel, ScaleOfBox(l, h, nPoints));
+      // 2. Each thread adds the corners it owns in its own range, listing
+      // the faces with corners of earlier owners (the seam).
+      const std::size_t b = FaceBegin(t);
+      const std::size_t e = FaceBegin(t + 1);
+      seams[t].clear();
+      if (t == 0)
+      {
+        degenerate[t] = AccumulateRange<A>(mineKernel, b, e, OwnAll{}, acc, nullptr);
+      }
+      else
+      {
+        degenerate[t] =
+          AccumulateRange<A>(mineKernel, b, e, OwnUnlessEarlier{ bits, words, t }, acc, &seams[t]);
+      }
+      barrier.Wait();
+      // 3. Each thread adds its corners of the later ranges' seam faces, in
+      // increasing face order.
+      for (unsigned u = t + 1; u < nThreads; ++u)
+      {
+        AccumulateList<A>(mineKernel, seams[u], OwnExactly{ bits, words, t }, acc);
+      }
+      barrier.Wait();
+      // 4. Normalize (any partition: each point is independent).
+      const std::int64_t vb = static_cast<std::int64_t>(PartBegin(nPoints, t, nThreads));
+      const std::int64_t ve = static_cast<std::int64_t>(PartBegin(nPoints, t + 1, nThreads));
+      missing[t] = NormalizeRange<A, N>(acc + vb, vb, ve, pointNormals.data(), valid);
     });
   for (unsigned t = 0; t < nThreads; ++t)
   {
@@ -786,6 +1419,7 @@ NormalsStatistics PointNormalsDispatch(Span<const Vec3<P>> points,
 }
 
 #undef LI_FORCE_INLINE
+#undef LI_NO_INLINE
 
 } // namespace
 

@@ -51,7 +51,7 @@ struct NormalsStatistics
  * Scratch memory of PointNormals, kept between calls (optional). Without one,
  * each call allocates its scratch (the double sums when doubleAccumulation is
  * on and the output is float, 24 bytes per point; with more than one thread
- * one byte per point plus one bit per point and thread) and frees it; on this
+ * one byte per point and thread plus the seam face lists) and frees it; on this
  * project's VMs the page faults of fresh memory cost more than the sums.
  * Give the same workspace to repeated calls to reuse it. One workspace per
  * concurrent call; its content between calls is meaningless.
@@ -60,8 +60,8 @@ struct NormalsWorkspace
 {
   std::vector<Vec3<double>> doubleSums;
   std::vector<Vec3<float>> floatSums;
-  std::vector<std::uint64_t> usedBits;
-  std::vector<std::uint8_t> owners;
+  std::vector<std::uint8_t> usedPoints;
+  std::vector<std::vector<std::size_t>> seamFaces;
 };
 
 struct NormalsOptions
@@ -118,10 +118,21 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
  * once. Triangles use the best-conditioned edge pair (the two shortest edges)
  * when the corner-0 pair is ill-conditioned.
  *
- * Range: edges are formed in double; the weights are rescaled by one exact
- * power of two (a characteristic edge length taken from the finite points'
- * bounding box and count), so meshes of any unit (1e-30 to 1e30, double
- * points 1e-200 to 1e200) work with float accumulation. Within one mesh,
+ * Precision: triangles of float points are computed in float when
+ * well-conditioned (squared edge lengths within 2^20 of the characteristic
+ * edge, see Range, and an angle between 14.5 and 165.5 degrees at the first
+ * corner, else at the corner opposite the longest edge, whose two edges then
+ * form the area vector): float edges of float points are exact to half an
+ * ulp, so the weights are accurate to a few float ulps (about 1e-7
+ * relative). Every other
+ * face, all faces of double points, polygons and the Angle weighting use
+ * double edges. The choice depends on the face alone (never on threads).
+ *
+ * Range: edges are formed in double (or float as above); the weights are
+ * rescaled by one exact power of two (a characteristic edge length taken
+ * from the finite points' bounding box and count), so meshes of any unit
+ * (1e-30 to 1e30, double points 1e-200 to 1e200) work with float
+ * accumulation. Within one mesh,
  * faces whose sizes differ by more than ~1e9 (Max, float accumulation) or
  * ~1e19 (Area, float accumulation) can leave the float range; such a point's
  * sum is rejected by li::SafeNormalize and the point reported, never NaN.
@@ -131,10 +142,12 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
  * adds to its sum, in increasing face order. Every point's sum is therefore
  * the same sequence of floating-point additions for any thread count, and the
  * result is bit-identical for every options.threads (up to 254 are used).
- * Faces with corners of several owners are evaluated by each owner: a thin
- * seam on meshes with a spatially coherent face order; it costs speed-up,
- * never correctness. Extra memory with more than one thread: one bit per
- * point and thread plus one byte per point. Double accumulation into float
+ * Each thread walks only its own range, then the few faces of later ranges
+ * that touch its points (listed by their threads): faces with corners of
+ * several owners are evaluated by each owner, a thin seam on meshes with a
+ * spatially coherent face order; it costs speed-up, never correctness. Extra
+ * memory with more than one thread: one byte per point and thread (but the
+ * last) plus one index per seam face. Double accumulation into float
  * output allocates 24 bytes per point of scratch; float accumulation into
  * float output (or double into double) accumulates in pointNormals itself.
  */
