@@ -380,9 +380,14 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   options.weighting = Weighting(this->WeightingMode);
   options.doubleAccumulation = true;
   options.workspace = this->Workspace.get();
+  // Automatic: vtkSMPTools' count, but no thread for fewer than kFacesPerThread
+  // faces (starting one costs more than it saves; results never depend on it).
+  constexpr vtkIdType kFacesPerThread = 32768;
   options.threads = this->NumberOfThreads > 0
     ? static_cast<unsigned>(this->NumberOfThreads)
-    : static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+    : static_cast<unsigned>(std::max<vtkIdType>(1,
+        std::min<vtkIdType>(
+          vtkSMPTools::GetEstimatedNumberOfThreads(), numOutPolys / kFacesPerThread)));
 
   const bool wantSplit = this->Splitting && this->ComputePointNormals && numOutPolys > 0;
   const bool wantOrientation = (this->Consistency || this->AutoOrientNormals) && numOutPolys > 0;

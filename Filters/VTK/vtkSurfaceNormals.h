@@ -238,7 +238,8 @@ public:
    * Threads of the normal kernels and of the region labelling of Splitting
    * (std::thread). 0 uses
    * vtkSMPTools::GetEstimatedNumberOfThreads(): 1 with VTK's default
-   * Sequential backend, the thread pool's size with STDThread or TBB. The
+   * Sequential backend, the thread pool's size with STDThread or TBB, but at
+   * most one thread per 32768 polygons (small meshes run on one). The
    * result is bit-identical for every value. Consistency and AutoOrientNormals
    * are serial.
    * Default: 0.
