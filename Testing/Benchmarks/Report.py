@@ -145,6 +145,11 @@ lines.append("Phong mapper: frame time against the error from the CPU twin (ray-
 lines.append("")
 lines.append("![mapper](PhongMapper.png)")
 lines.append("")
+lines.append("Reflection vectors and the CPU Phong twin have no time-against-error trade-off to plot: both "
+             "evaluate the model exactly in their precision (the float reflection pass agrees with the "
+             "double one within 2e-6, `TestCore` `ReflectionVectors.*`; the Phong twin is double), so "
+             "their table has times only.")
+lines.append("")
 if os.path.exists(path("ReflectionVectors.png")):
     lines.append("Reflection vectors and CPU Phong: time against the error from the double-precision evaluation.")
     lines.append("")
