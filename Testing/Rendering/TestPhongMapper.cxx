@@ -233,6 +233,21 @@ struct Rig
   }
 };
 
+/// Appends the text of every error `object` reports (and every warning, with
+/// `warnings`) to `messages`.
+void CollectMessages(vtkObject* object, std::vector<std::string>& messages, bool warnings = false)
+{
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&messages);
+  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+    { static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call)); });
+  object->AddObserver(vtkCommand::ErrorEvent, observer);
+  if (warnings)
+  {
+    object->AddObserver(vtkCommand::WarningEvent, observer);
+  }
+}
+
 OIIO::ImageBuf Render(const Scene& s)
 {
   Rig rig(s);
@@ -512,11 +527,7 @@ TEST(PhongMapper, InvalidLightIsReportedOnceAndIgnored)
   s.globalAmbient[0] = s.globalAmbient[1] = s.globalAmbient[2] = 1.0;
   Rig rig(s);
   std::vector<std::string> errors;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetClientData(&errors);
-  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
-    { static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call)); });
-  rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
+  CollectMessages(rig.phong, errors);
   OIIO::ImageBuf image;
   for (int frame = 0; frame < 3; ++frame)
   {
@@ -535,17 +546,12 @@ TEST(PhongMapper, InvalidLightIsReportedOnceAndIgnored)
 
 // --- the bad-input contract (README, "Bad input") --------------------------
 
-/// Renders `s` through vtkPhongMapper and returns the image and the mapper's
-/// error messages.
+/// Renders `s` through vtkPhongMapper and returns the image, and the mapper's
+/// errors and warnings in `errors`.
 OIIO::ImageBuf RenderWatched(const Scene& s, std::vector<std::string>& errors, int frames = 1)
 {
   Rig rig(s);
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetClientData(&errors);
-  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
-    { static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call)); });
-  rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
-  rig.phong->AddObserver(vtkCommand::WarningEvent, observer);
+  CollectMessages(rig.phong, errors, true);
   OIIO::ImageBuf image;
   for (int frame = 0; frame < frames; ++frame)
   {
@@ -746,13 +752,7 @@ TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
     std::vector<std::string> errors;
     Rig rig(s);
     rig.phong->SetSpecialization(specialize);
-    vtkNew<vtkCallbackCommand> observer;
-    observer->SetClientData(&errors);
-    observer->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void* call) {
-        static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call));
-      });
-    rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
+    CollectMessages(rig.phong, errors);
     OIIO::ImageBuf image = rig.Render();
     image = rig.Render();
     ASSERT_EQ(rig.phong->GetLightLimit(), cap) << "llvmpipe has room for 64 lights";
@@ -784,13 +784,7 @@ TEST(PhongMapperBadInput, ALowerLightLimitIsHonoured)
     rig.phong->SetSpecialization(specialize);
     rig.phong->SetMaximumNumberOfLights(3);
     std::vector<std::string> errors;
-    vtkNew<vtkCallbackCommand> observer;
-    observer->SetClientData(&errors);
-    observer->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void* call) {
-        static_cast<std::vector<std::string>*>(client)->push_back(static_cast<const char*>(call));
-      });
-    rig.phong->AddObserver(vtkCommand::ErrorEvent, observer);
+    CollectMessages(rig.phong, errors);
     const OIIO::ImageBuf image = rig.Render();
     EXPECT_EQ(rig.phong->GetLightLimit(), 3);
     ASSERT_EQ(errors.size(), 1u) << Joined(errors);
