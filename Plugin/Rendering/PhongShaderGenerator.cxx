@@ -783,12 +783,12 @@ std::string CheckRenderInput(vtkPolyData* input)
   const std::string name = normals->GetName() ? normals->GetName() : "";
   if (normals->GetNumberOfComponents() != 3)
   {
-    return "the point normals \"" + name + "\" have " +
+    return "the point normals array \"" + name + "\" has " +
       std::to_string(normals->GetNumberOfComponents()) + " components, not 3; nothing drawn";
   }
   if (normals->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
-    return "the point normals \"" + name + "\" has " +
+    return "the point normals array \"" + name + "\" has " +
       std::to_string(normals->GetNumberOfTuples()) + " tuples, the input has " +
       std::to_string(input->GetNumberOfPoints()) + " points; nothing drawn";
   }
