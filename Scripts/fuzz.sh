@@ -27,7 +27,7 @@ CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebI
   -DLOCALILLUMINATION_BUILD_PLUGIN=OFF -DLOCALILLUMINATION_BUILD_BENCHMARKS=OFF \
   -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
-targets=(FuzzPointNormals FuzzPhongShading FuzzSurfaceNormals FuzzReflectionVectors)
+targets=(FuzzPointNormals FuzzPhongShading FuzzReflectionField FuzzSurfaceNormals FuzzReflectionVectors)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # VTK (uninstrumented) keeps singletons alive to exit; leaks are checked by

@@ -1,6 +1,7 @@
 # Fuzz targets. Each target is one LLVMFuzzerTestOneInput:
 #   FuzzPointNormals       li::FaceNormals, li::PointNormals (core)
 #   FuzzPhongShading       li::ValidateLight/Material, li::PhongShading, li::Reflect (core)
+#   FuzzReflectionField    li::ReflectionVectors, the reflection pass (core)
 #   FuzzSurfaceNormals     vtkSurfaceNormals on decoded polydata
 #   FuzzReflectionVectors  vtkReflectionVectors and vtkPhongShading with decoded lights
 # With LOCALILLUMINATION_FUZZ (Clang) they link libFuzzer, and the whole
@@ -10,6 +11,7 @@
 set(_li_fuzz_targets
   "FuzzPointNormals:LocalIllumination::Core"
   "FuzzPhongShading:LocalIllumination::Core"
+  "FuzzReflectionField:LocalIllumination::Core"
   "FuzzSurfaceNormals:LocalIllumination::Filters,VTK::CommonDataModel"
   "FuzzReflectionVectors:LocalIllumination::Filters,VTK::RenderingCore,VTK::CommonDataModel")
 
