@@ -9,6 +9,8 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkLightingMapPass.h"
@@ -18,6 +20,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
 
 #include <glm/geometric.hpp>
 
@@ -810,6 +813,32 @@ bool HasInfiniteBounds(vtkPolyData* input)
     }
   }
   return false;
+}
+
+RenderInputCheck CheckRenderInputs(vtkDataObject* input)
+{
+  RenderInputCheck check;
+  auto* composite = vtkCompositeDataSet::SafeDownCast(input);
+  if (!composite)
+  {
+    auto* poly = vtkPolyData::SafeDownCast(input);
+    check.Problem = CheckRenderInput(poly);
+    check.InfiniteBounds = HasInfiniteBounds(poly);
+    return check;
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(composite->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal() && check.Problem.empty(); it->GoToNextItem())
+  {
+    auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    const std::string problem = CheckRenderInput(poly);
+    if (!problem.empty())
+    {
+      check.Problem = "block " + std::to_string(it->GetCurrentFlatIndex()) + ": " + problem;
+    }
+    check.InfiniteBounds = check.InfiniteBounds || HasInfiniteBounds(poly);
+  }
+  return check;
 }
 
 } // namespace vtk

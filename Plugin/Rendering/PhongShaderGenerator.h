@@ -42,6 +42,7 @@
 #include <vector>
 
 class vtkActor;
+class vtkDataObject;
 class vtkPolyData;
 class vtkRenderer;
 class vtkShaderProgram;
@@ -182,6 +183,16 @@ std::string CheckRenderInput(vtkPolyData* input);
 /// vertex, so the mappers disable it for such inputs.
 bool HasInfiniteBounds(vtkPolyData* input);
 
+/// CheckRenderInput and HasInfiniteBounds over a mapper's input: a polydata,
+/// or every polydata block of a composite dataset (the problem then names
+/// the first bad block).
+struct RenderInputCheck
+{
+  std::string Problem;         ///< empty: drawable
+  bool InfiniteBounds = false; ///< disable VBO shift and scale
+};
+RenderInputCheck CheckRenderInputs(vtkDataObject* input);
+
 struct PhongStatistics
 {
   int RebuildCount = 0;
@@ -189,8 +200,16 @@ struct PhongStatistics
   std::string LastVertexSource;
   std::string LastSignature;
   std::string LastError;
-  std::string LastInputError; ///< of CheckRenderInput, reported once
-  int LightLimit = 0;         ///< of the last frame
+  std::string LastInputError; ///< of CheckRenderInputs, reported once
+  int LightLimit = 0;         ///< of the last generated shader
+
+  /// Remembers `problem`; true when it is new and not empty (to be reported).
+  bool NewInputError(const std::string& problem)
+  {
+    const bool changed = problem != this->LastInputError;
+    this->LastInputError = problem;
+    return changed && !problem.empty();
+  }
 };
 
 /**

@@ -8,8 +8,6 @@
 #include "vtk_glew.h"
 
 #include "vtkActor.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkCompositeMapperHelper2.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
@@ -144,36 +142,17 @@ vtkCompositeMapperHelper2* vtkCompositePhongMapper::CreateHelper()
 
 void vtkCompositePhongMapper::Render(vtkRenderer* ren, vtkActor* act)
 {
-  std::string problem;
-  bool infinite = false;
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0)))
+  const li::vtk::RenderInputCheck check =
+    li::vtk::CheckRenderInputs(this->GetInputDataObject(0, 0));
+  if (this->Statistics->NewInputError(check.Problem))
   {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal() && problem.empty(); it->GoToNextItem())
-    {
-      auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-      const std::string p = li::vtk::CheckRenderInput(poly);
-      if (!p.empty())
-      {
-        problem = "block " + std::to_string(it->GetCurrentFlatIndex()) + ": " + p;
-      }
-      infinite = infinite || li::vtk::HasInfiniteBounds(poly);
-    }
+    vtkErrorMacro(<< check.Problem);
   }
-  if (problem != this->Statistics->LastInputError)
-  {
-    this->Statistics->LastInputError = problem;
-    if (!problem.empty())
-    {
-      vtkErrorMacro(<< problem);
-    }
-  }
-  if (!problem.empty())
+  if (!check.Problem.empty())
   {
     return;
   }
-  if (infinite &&
+  if (check.InfiniteBounds &&
     this->GetVBOShiftScaleMethod() != vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE)
   {
     this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);

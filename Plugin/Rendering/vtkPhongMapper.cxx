@@ -162,21 +162,16 @@ std::string vtkPhongMapper::GetShaderSignature() const
 
 void vtkPhongMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
-  vtkPolyData* input = this->GetInput();
-  const std::string problem = li::vtk::CheckRenderInput(input);
-  if (problem != this->Core->Statistics->LastInputError)
+  const li::vtk::RenderInputCheck check = li::vtk::CheckRenderInputs(this->GetInput());
+  if (this->Core->Statistics->NewInputError(check.Problem))
   {
-    this->Core->Statistics->LastInputError = problem;
-    if (!problem.empty())
-    {
-      vtkErrorMacro(<< problem);
-    }
+    vtkErrorMacro(<< check.Problem);
   }
-  if (!problem.empty())
+  if (!check.Problem.empty())
   {
     return;
   }
-  if (li::vtk::HasInfiniteBounds(input) &&
+  if (check.InfiniteBounds &&
     this->GetVBOShiftScaleMethod() != vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE)
   {
     this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
