@@ -206,26 +206,6 @@ bool FetchPointInputs(vtkDataArray* normals,
   return true;
 }
 
-vtkSmartPointer<vtkDataArray> NewVectorArray(bool useDouble,
-  const char* name,
-  int components,
-  vtkIdType n)
-{
-  vtkSmartPointer<vtkDataArray> a;
-  if (useDouble)
-  {
-    a = vtkSmartPointer<vtkDoubleArray>::New();
-  }
-  else
-  {
-    a = vtkSmartPointer<vtkFloatArray>::New();
-  }
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(n);
-  return a;
-}
-
 bool ForEachDataSet(vtkDataObject* input,
   vtkDataObject* output,
   const std::function<bool(vtkDataSet*, vtkDataSet*, double, double)>& process)

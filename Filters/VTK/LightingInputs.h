@@ -107,12 +107,6 @@ void WithTuples(vtkDataArray* array, F&& f)
   }
 }
 
-/// A 3-component float or double array of n tuples named `name`.
-vtkSmartPointer<vtkDataArray> NewVectorArray(bool useDouble,
-  const char* name,
-  int components,
-  vtkIdType n);
-
 /**
  * Runs body(begin, end) over [0, n) with vtkSMPTools::For, in chunks between
  * which progress is reported (progress = base + scale * done / n) and
@@ -122,7 +116,7 @@ vtkSmartPointer<vtkDataArray> NewVectorArray(bool useDouble,
 template<typename Body>
 bool ForChunks(vtkAlgorithm* self, vtkIdType n, double base, double scale, Body&& body)
 {
-  const vtkIdType chunk = std::max<vtkIdType>(vtkIdType(1) << 16, n / 20);
+  const vtkIdType chunk = std::max<vtkIdType>(vtkIdType(1) << 18, n / 10);
   for (vtkIdType begin = 0; begin < n; begin += chunk)
   {
     self->UpdateProgress(base + scale * static_cast<double>(begin) / static_cast<double>(n));

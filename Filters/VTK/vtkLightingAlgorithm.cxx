@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLightingAlgorithm.h"
 
+#include "ArrayRecycler.h"
 #include "LightingInputs.h"
 
 #include "vtkCamera.h"
@@ -22,6 +23,7 @@ vtkCxxSetObjectMacro(vtkLightingAlgorithm, Renderer, vtkRenderer);
 vtkCxxSetObjectMacro(vtkLightingAlgorithm, Camera, vtkCamera);
 
 vtkLightingAlgorithm::vtkLightingAlgorithm()
+  : Recycler(new li::vtk::detail::ArrayRecycler)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::NORMALS);
@@ -54,6 +56,38 @@ void vtkLightingAlgorithm::RemoveAllLights()
   }
   this->Lights->RemoveAllItems();
   this->Modified();
+}
+
+void vtkLightingAlgorithm::SetReuseOutputArrays(bool reuse)
+{
+  if (reuse == this->ReuseOutputArrays)
+  {
+    return;
+  }
+  this->ReuseOutputArrays = reuse;
+  if (!reuse)
+  {
+    this->Recycler->Clear();
+  }
+  // No Modified(): the output does not depend on it.
+}
+
+vtkIdType vtkLightingAlgorithm::GetNumberOfReusedArrays() const
+{
+  return static_cast<vtkIdType>(this->Recycler->GetNumberOfReusedArrays());
+}
+
+vtkSmartPointer<vtkDataArray> vtkLightingAlgorithm::NewOutputArray(int dataType,
+  const char* name,
+  int components,
+  vtkIdType tuples)
+{
+  if (this->ReuseOutputArrays)
+  {
+    return this->Recycler->Take(dataType, name, components, tuples);
+  }
+  li::vtk::detail::ArrayRecycler fresh; // hands out a new array and forgets it
+  return fresh.Take(dataType, name, components, tuples);
 }
 
 vtkMTimeType vtkLightingAlgorithm::GetMTime()
@@ -95,6 +129,7 @@ int vtkLightingAlgorithm::FinishExecution(bool ok,
   const char* what)
 {
   this->NumberOfInvalidPoints = invalid;
+  this->Recycler->EndExecution();
   if (aborted)
   {
     return 1;
@@ -126,4 +161,5 @@ void vtkLightingAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
      << this->EyeViewUp[2] << ")\n";
   os << indent << "ReportInvalid: " << this->ReportInvalid << "\n";
   os << indent << "NumberOfInvalidPoints: " << this->NumberOfInvalidPoints << "\n";
+  os << indent << "ReuseOutputArrays: " << this->ReuseOutputArrays << "\n";
 }

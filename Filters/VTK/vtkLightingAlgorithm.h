@@ -12,7 +12,8 @@
  * normals) and the report of points without a usable normal. Lights are mapped
  * to the model by li::vtk::ConvertLight (PhongMapping.h). The output is the
  * input (any vtkDataSet or composite dataset) with the subclass's arrays
- * added; every input array is kept.
+ * added; every input array is kept. Output arrays are recycled across
+ * executions (ReuseOutputArrays).
  *
  * @sa vtkReflectionVectors vtkPhongShading li::vtk::ConvertLight
  */
@@ -21,6 +22,9 @@
 
 #include "LocalIlluminationFiltersModule.h" // for export macro
 #include "vtkPassInputTypeAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+#include <memory> // for std::unique_ptr
 
 class vtkCamera;
 class vtkDataArray;
@@ -28,6 +32,16 @@ class vtkDataSet;
 class vtkLight;
 class vtkLightCollection;
 class vtkRenderer;
+namespace li
+{
+namespace vtk
+{
+namespace detail
+{
+class ArrayRecycler;
+}
+}
+}
 
 class LOCALILLUMINATIONFILTERS_EXPORT vtkLightingAlgorithm : public vtkPassInputTypeAlgorithm
 {
@@ -104,6 +118,29 @@ public:
    */
   vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
 
+  ///@{
+  /**
+   * Reuse the memory of output arrays from earlier executions once nothing
+   * else references them. These filters re-execute whenever a light or the
+   * camera moves, with outputs of the same shape; a reused array is already
+   * mapped, so re-executing pays no allocation and no first-touch page
+   * faults, which on a large output cost more than the pass itself (see the
+   * benchmark). Arrays still held elsewhere (a downstream filter's output, a
+   * user's smart pointer) are never written to. The filter keeps at most the
+   * arrays of its last two executions. Turning this off releases the arrays
+   * kept for reuse. Default: true.
+   */
+  virtual void SetReuseOutputArrays(bool reuse);
+  vtkGetMacro(ReuseOutputArrays, bool);
+  vtkBooleanMacro(ReuseOutputArrays, bool);
+  ///@}
+
+  /**
+   * Output arrays whose memory was reused since this filter was created (see
+   * ReuseOutputArrays).
+   */
+  vtkIdType GetNumberOfReusedArrays() const;
+
   /**
    * Includes the lights', renderer's and camera's modification times.
    */
@@ -132,6 +169,17 @@ protected:
    */
   int FinishExecution(bool ok, bool aborted, vtkIdType invalid, const char* what);
 
+  /**
+   * A point array for the output, of `dataType` (VTK_FLOAT, VTK_DOUBLE or
+   * VTK_UNSIGNED_CHAR): reused from an earlier execution when
+   * ReuseOutputArrays is on and a free array of that shape exists, else new.
+   * The caller must write every element.
+   */
+  vtkSmartPointer<vtkDataArray> NewOutputArray(int dataType,
+    const char* name,
+    int components,
+    vtkIdType tuples);
+
   vtkLightCollection* Lights = nullptr;
   vtkRenderer* Renderer = nullptr;
   vtkCamera* Camera = nullptr;
@@ -140,8 +188,11 @@ protected:
   double EyeViewUp[3] = { 0.0, 1.0, 0.0 };
   bool ReportInvalid = false;
   vtkIdType NumberOfInvalidPoints = 0;
+  bool ReuseOutputArrays = true;
 
 private:
+  std::unique_ptr<li::vtk::detail::ArrayRecycler> Recycler;
+
   vtkLightingAlgorithm(const vtkLightingAlgorithm&) = delete;
   void operator=(const vtkLightingAlgorithm&) = delete;
 };

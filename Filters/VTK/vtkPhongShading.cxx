@@ -215,24 +215,19 @@ int vtkPhongShading::RequestData(vtkInformation*,
       vtkErrorMacro("Cannot compute PhongColor: " << why);
       return false;
     }
-    vtkNew<vtkFloatArray> color;
-    color->SetName("PhongColor");
-    color->SetNumberOfComponents(3);
-    color->SetNumberOfTuples(n);
+    vtkSmartPointer<vtkFloatArray> color =
+      vtkFloatArray::SafeDownCast(this->NewOutputArray(VTK_FLOAT, "PhongColor", 3, n));
     vtkSmartPointer<vtkUnsignedCharArray> rgb;
     if (this->GenerateUnsignedCharColors)
     {
-      rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
-      rgb->SetName("PhongColorRGB");
-      rgb->SetNumberOfComponents(3);
-      rgb->SetNumberOfTuples(n);
+      rgb = vtkUnsignedCharArray::SafeDownCast(
+        this->NewOutputArray(VTK_UNSIGNED_CHAR, "PhongColorRGB", 3, n));
     }
     vtkSmartPointer<vtkUnsignedCharArray> mask;
     if (this->ReportInvalid)
     {
-      mask = vtkSmartPointer<vtkUnsignedCharArray>::New();
-      mask->SetName("InvalidNormals");
-      mask->SetNumberOfTuples(n);
+      mask = vtkUnsignedCharArray::SafeDownCast(
+        this->NewOutputArray(VTK_UNSIGNED_CHAR, "InvalidNormals", 1, n));
     }
     if (n > 0)
     {

@@ -182,7 +182,8 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
       {
         return nullptr;
       }
-      arrays.push_back(li::vtk::detail::NewVectorArray(useDouble, name.c_str(), components, n));
+      arrays.push_back(
+        this->NewOutputArray(useDouble ? VTK_DOUBLE : VTK_FLOAT, name.c_str(), components, n));
       return arrays.back();
     };
     std::vector<vtkDataArray*> refl(lights.size()), ndl(lights.size()), rdv(lights.size());
@@ -197,9 +198,8 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     vtkSmartPointer<vtkUnsignedCharArray> mask;
     if (this->ReportInvalid)
     {
-      mask = vtkSmartPointer<vtkUnsignedCharArray>::New();
-      mask->SetName("InvalidNormals");
-      mask->SetNumberOfTuples(n);
+      mask = vtkUnsignedCharArray::SafeDownCast(
+        this->NewOutputArray(VTK_UNSIGNED_CHAR, "InvalidNormals", 1, n));
     }
     auto run = [&](auto outTag)
     {

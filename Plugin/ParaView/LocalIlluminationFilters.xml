@@ -238,6 +238,10 @@
         </EnumerationDomain>
         <Documentation>Precision of the output vectors. Default: that of the normals.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetReuseOutputArrays" default_values="1" name="ReuseOutputArrays" label="Reuse Output Arrays" number_of_elements="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write a re-execution (a light or the camera moved) into the memory of the arrays of an earlier one once nothing else holds them, instead of allocating new ones: no allocation or page faults. Arrays still in use downstream are never written. Keeps at most the arrays of the last two executions. Default: on.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Local Illumination" />
       </Hints>
@@ -346,6 +350,10 @@
       <IntVectorProperty command="SetReportInvalid" default_values="0" name="ReportInvalid" label="Report Invalid" number_of_elements="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Add uint8 InvalidNormals. Default: off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetReuseOutputArrays" default_values="1" name="ReuseOutputArrays" label="Reuse Output Arrays" number_of_elements="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write a re-execution (a light or the camera moved) into the memory of the arrays of an earlier one once nothing else holds them, instead of allocating new ones: no allocation or page faults. Arrays still in use downstream are never written. Keeps at most the arrays of the last two executions. Default: on.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Local Illumination" />

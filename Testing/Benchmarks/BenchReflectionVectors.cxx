@@ -4,11 +4,18 @@
 // memory floor). Counters:
 //   bytes_per_point  data the pass must move: normals + points read (float),
 //                    output arrays written
-//   floor_ms         bytes / triad bandwidth (preallocated arrays)
-//   x_floor          time / floor_ms (target for the reflection pass: <= 2)
-//   x_floor_alloc    time / the floor with freshly allocated output (a filter
-//                    allocates its output arrays on every execution, so it
-//                    pays the first-touch page faults the plain triad does not)
+//   floor_ms         bytes / the median triad bandwidth (preallocated arrays)
+//   x_floor          median over the iterations of time / floor, each
+//                    iteration timing one triad and then one re-execution,
+//                    so that both see the same load on the shared machine
+//                    (target for the reflection pass: <= 2)
+//   median_ms        median time of a re-execution (Modified + Update): the
+//                    filter writes into the memory of its previous output
+//                    arrays (vtkLightingAlgorithm::ReuseOutputArrays)
+//   first_ms         the first execution, which allocates the output arrays
+//                    and pays their first-touch page faults
+//   first_x_floor_alloc  first_ms / the floor of a triad whose output is
+//                    freshly allocated in every run
 //   threads          threads of the filters and of the triad (below)
 // Threads: the filters run their loops with vtkSMPTools, so they use its
 // backend and thread count: one thread with VTK's default Sequential backend,
@@ -60,9 +67,76 @@ int Threads()
   return std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
 }
 
-/// Median of 5 triads a = b + s c over 3n floats each (36 bytes per point),
-/// on Threads() threads. fresh: a is newly allocated (and page-faulted) in
-/// every run.
+/// Seconds of one triad a = b + s c over m floats each, on Threads() threads.
+double TriadSeconds(float* a, const float* b, const float* c, std::size_t m)
+{
+  const auto t0 = Clock::now();
+  const float s = 3.0f;
+  auto triad = [&](std::size_t begin, std::size_t end)
+  {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      a[i] = b[i] + s * c[i];
+    }
+  };
+  const std::size_t threads = static_cast<std::size_t>(Threads());
+  if (threads == 1)
+  {
+    triad(0, m);
+  }
+  else
+  {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t)
+    {
+      pool.emplace_back(triad, m * t / threads, m * (t + 1) / threads);
+    }
+    for (auto& thread : pool)
+    {
+      thread.join();
+    }
+  }
+  benchmark::DoNotOptimize(a);
+  benchmark::ClobberMemory();
+  return Seconds(t0, Clock::now());
+}
+
+/// Triad arrays of 3n floats each (36 bytes per point), allocated and
+/// touched once per n.
+struct TriadArrays
+{
+  explicit TriadArrays(vtkIdType n)
+    : m(3 * static_cast<std::size_t>(n))
+    , a(m, 0.0f)
+    , b(m, 1.0f)
+    , c(m, 2.0f)
+  {
+  }
+  std::size_t m;
+  std::vector<float> a, b, c;
+};
+
+TriadArrays& Arrays(vtkIdType n)
+{
+  static std::map<vtkIdType, std::unique_ptr<TriadArrays>> cache;
+  std::unique_ptr<TriadArrays>& arrays = cache[n];
+  if (!arrays)
+  {
+    arrays.reset(new TriadArrays(n));
+  }
+  return *arrays;
+}
+
+/// Bandwidth (bytes/s) of one triad over 3n floats per array, on the
+/// preallocated arrays: the memory floor's bandwidth at this moment.
+double TriadBytesPerSecondNow(vtkIdType n)
+{
+  TriadArrays& t = Arrays(n);
+  return 12.0 * static_cast<double>(t.m) / TriadSeconds(t.a.data(), t.b.data(), t.c.data(), t.m);
+}
+
+/// Median of 5 triads (after one warm-up) over 3n floats per array. fresh:
+/// a is newly allocated (and page-faulted) in every run.
 double TriadBytesPerSecond(vtkIdType n, bool fresh)
 {
   static std::map<std::pair<vtkIdType, bool>, double> cache;
@@ -71,48 +145,19 @@ double TriadBytesPerSecond(vtkIdType n, bool fresh)
   {
     return cache[key];
   }
-  const std::size_t m = 3 * static_cast<std::size_t>(n);
-  std::vector<float> b(m, 1.0f);
-  std::vector<float> c(m, 2.0f);
-  std::vector<float> kept(m, 0.0f);
+  TriadArrays& t = Arrays(n);
   std::vector<double> times;
   for (int run = 0; run < 6; ++run)
   {
-    const auto t0 = Clock::now();
     std::unique_ptr<float[]> owned;
-    float* a = kept.data();
+    float* a = t.a.data();
+    const auto t0 = Clock::now();
     if (fresh)
     {
-      owned.reset(new float[m]);
+      owned.reset(new float[t.m]);
       a = owned.get();
     }
-    const float s = 3.0f;
-    auto triad = [&](std::size_t begin, std::size_t end)
-    {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        a[i] = b[i] + s * c[i];
-      }
-    };
-    const std::size_t threads = static_cast<std::size_t>(Threads());
-    if (threads == 1)
-    {
-      triad(0, m);
-    }
-    else
-    {
-      std::vector<std::thread> pool;
-      for (std::size_t t = 0; t < threads; ++t)
-      {
-        pool.emplace_back(triad, m * t / threads, m * (t + 1) / threads);
-      }
-      for (auto& thread : pool)
-      {
-        thread.join();
-      }
-    }
-    benchmark::DoNotOptimize(a);
-    benchmark::ClobberMemory();
+    TriadSeconds(a, t.b.data(), t.c.data(), t.m);
     const auto t1 = Clock::now();
     if (run > 0) // the first run warms up
     {
@@ -120,9 +165,24 @@ double TriadBytesPerSecond(vtkIdType n, bool fresh)
     }
   }
   std::sort(times.begin(), times.end());
-  const double bytes = 3.0 * 4.0 * static_cast<double>(m);
-  return cache[key] = bytes / times[times.size() / 2];
+  return cache[key] = 12.0 * static_cast<double>(t.m) / times[times.size() / 2];
 }
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// A filter's timings: re-executions each paired with a triad run just
+/// before it, so that load on the shared machine affects both alike.
+struct Timing
+{
+  double first = 0.0;  ///< seconds of the first execution (allocates the outputs)
+  double median = 0.0; ///< median seconds of a re-execution
+  double xFloor = 0.0; ///< median over the pairs of re-execution / floor
+  double triad = 0.0;  ///< median triad bandwidth over the pairs, bytes/s
+};
 
 vtkSmartPointer<vtkPolyData> MakeCloud(vtkIdType n)
 {
@@ -172,38 +232,50 @@ vtkSmartPointer<vtkLightCollection> MakeLights(int count)
   return lights;
 }
 
-void Report(benchmark::State& state, vtkIdType n, double bytesPerPoint, double seconds)
-{
-  const double bytes = bytesPerPoint * static_cast<double>(n);
-  const double floor = bytes / TriadBytesPerSecond(n, false);
-  const double floorAlloc = bytes / TriadBytesPerSecond(n, true);
-  state.counters["median_ms"] = 1e3 * seconds;
-  state.counters["bytes_per_point"] = bytesPerPoint;
-  state.counters["floor_ms"] = 1e3 * floor;
-  state.counters["x_floor"] = seconds / floor;
-  state.counters["x_floor_alloc"] = seconds / floorAlloc;
-  state.counters["triad_GBps"] = 1e-9 * TriadBytesPerSecond(n, false);
-  state.counters["threads"] = Threads();
-  state.SetItemsProcessed(state.iterations() * n);
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
-}
-
+/// First execution, then one (triad, re-execution) pair per state iteration.
+/// Re-executions (Modified + Update) write into the memory of the previous
+/// output arrays (vtkLightingAlgorithm::ReuseOutputArrays).
 template<typename Filter>
-double TimeFilter(benchmark::State& state, Filter* filter)
+Timing TimeFilter(benchmark::State& state, Filter* filter, vtkIdType n, double bytesPerPoint)
 {
-  filter->Update(); // warm-up
-  std::vector<double> times;
+  Timing timing;
+  const auto f0 = Clock::now();
+  filter->Update(); // the first execution, not among the medians
+  timing.first = Seconds(f0, Clock::now());
+  const double bytes = bytesPerPoint * static_cast<double>(n);
+  std::vector<double> times, ratios, triads;
   for (auto _ : state)
   {
+    const double bandwidth = TriadBytesPerSecondNow(n);
     filter->Modified();
     const auto t0 = Clock::now();
     filter->Update();
-    const auto t1 = Clock::now();
-    state.SetIterationTime(Seconds(t0, t1));
-    times.push_back(Seconds(t0, t1));
+    const double seconds = Seconds(t0, Clock::now());
+    state.SetIterationTime(seconds);
+    times.push_back(seconds);
+    triads.push_back(bandwidth);
+    ratios.push_back(seconds / (bytes / bandwidth));
   }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  timing.median = Median(times);
+  timing.xFloor = Median(ratios);
+  timing.triad = Median(triads);
+  return timing;
+}
+
+void Report(benchmark::State& state, vtkIdType n, double bytesPerPoint, const Timing& timing)
+{
+  const double bytes = bytesPerPoint * static_cast<double>(n);
+  const double floorAlloc = bytes / TriadBytesPerSecond(n, true);
+  state.counters["median_ms"] = 1e3 * timing.median;
+  state.counters["bytes_per_point"] = bytesPerPoint;
+  state.counters["floor_ms"] = 1e3 * bytes / timing.triad;
+  state.counters["x_floor"] = timing.xFloor;
+  state.counters["first_ms"] = 1e3 * timing.first;
+  state.counters["first_x_floor_alloc"] = timing.first / floorAlloc;
+  state.counters["triad_GBps"] = 1e-9 * timing.triad;
+  state.counters["threads"] = Threads();
+  state.SetItemsProcessed(state.iterations() * n);
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
 }
 
 void ReflectionVectors(benchmark::State& state)
@@ -215,9 +287,9 @@ void ReflectionVectors(benchmark::State& state)
   filter->SetInputData(cloud);
   filter->SetLights(MakeLights(lights));
   filter->SetEyePosition(0.5, 0.5, 5);
-  const double seconds = TimeFilter(state, filter.Get());
   // float normals + points read; per light Reflection (12 B) + NdotL + RdotV (4 B each).
-  Report(state, n, 24.0 + 20.0 * lights, seconds);
+  const double bytesPerPoint = 24.0 + 20.0 * lights;
+  Report(state, n, bytesPerPoint, TimeFilter(state, filter.Get(), n, bytesPerPoint));
 }
 
 void ReflectionOnly(benchmark::State& state)
@@ -230,8 +302,8 @@ void ReflectionOnly(benchmark::State& state)
   filter->SetLights(MakeLights(lights));
   filter->ComputeNdotLOff();
   filter->ComputeRdotVOff();
-  const double seconds = TimeFilter(state, filter.Get());
-  Report(state, n, 24.0 + 12.0 * lights, seconds);
+  const double bytesPerPoint = 24.0 + 12.0 * lights;
+  Report(state, n, bytesPerPoint, TimeFilter(state, filter.Get(), n, bytesPerPoint));
 }
 
 void PhongShading(benchmark::State& state)
@@ -246,8 +318,8 @@ void PhongShading(benchmark::State& state)
   filter->GetProperty()->SetAmbient(0.1);
   filter->GetProperty()->SetSpecular(0.3);
   filter->GetProperty()->SetSpecularPower(20);
-  const double seconds = TimeFilter(state, filter.Get());
-  Report(state, n, 24.0 + 12.0, seconds); // PhongColor: 12 B per point
+  const double bytesPerPoint = 24.0 + 12.0; // PhongColor: 12 B per point
+  Report(state, n, bytesPerPoint, TimeFilter(state, filter.Get(), n, bytesPerPoint));
 }
 
 void Triad(benchmark::State& state)
@@ -268,16 +340,16 @@ BENCHMARK(Triad)->Arg(1 << 20)->Arg(1 << 22)->UseManualTime()->Iterations(1)->Un
 BENCHMARK(ReflectionVectors)
   ->ArgsProduct({ { 1 << 20, 1 << 22 }, { 1, 8 } })
   ->UseManualTime()
-  ->Iterations(5)
+  ->Iterations(9)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK(ReflectionOnly)
   ->ArgsProduct({ { 1 << 20, 1 << 22 }, { 1, 8 } })
   ->UseManualTime()
-  ->Iterations(5)
+  ->Iterations(9)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK(PhongShading)
   ->ArgsProduct({ { 1 << 20, 1 << 22 }, { 1, 8 } })
   ->UseManualTime()
-  ->Iterations(5)
+  ->Iterations(9)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

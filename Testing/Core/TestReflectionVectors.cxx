@@ -21,10 +21,14 @@ namespace
 template<typename T>
 using V3 = li::Vec3<T>;
 
+/// Field's offset that aligns every output array to 64 bytes.
+constexpr std::size_t kAlign64 = ~std::size_t(0);
+
 /// Inputs and outputs of one run: per light reflection (3n), nDotL, rDotV (n).
 template<typename T>
 struct Field
 {
+  static constexpr std::size_t kSlack = 16; ///< room for an offset or alignment
   std::vector<T> normals, points;
   std::vector<std::vector<T>> reflection, nDotL, rDotV;
   std::vector<T> view;
@@ -32,27 +36,37 @@ struct Field
   std::vector<li::ReflectionLight<T>> lights;
   li::ReflectionScene<T> scene;
 
-  /// `offset` shifts every output array by that many elements (alignment).
+  /// `offset` shifts every output array by that many elements (alignment);
+  /// kAlign64 starts every output array on a 64-byte boundary.
   Field(std::size_t n, const std::vector<li::ReflectionLight<T>>& l, std::size_t offset = 0)
     : normals(3 * n)
     , points(3 * n)
-    , reflection(l.size(), std::vector<T>(3 * n + offset, T(-7)))
-    , nDotL(l.size(), std::vector<T>(n + offset, T(-7)))
-    , rDotV(l.size(), std::vector<T>(n + offset, T(-7)))
-    , view(3 * n + offset, T(-7))
+    , reflection(l.size(), std::vector<T>(3 * n + kSlack, T(-7)))
+    , nDotL(l.size(), std::vector<T>(n + kSlack, T(-7)))
+    , rDotV(l.size(), std::vector<T>(n + kSlack, T(-7)))
+    , view(3 * n + kSlack, T(-7))
     , invalid(n, 7)
     , lights(l)
   {
+    auto at = [offset](std::vector<T>& a)
+    {
+      if (offset != kAlign64)
+      {
+        return a.data() + offset;
+      }
+      const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(a.data());
+      return a.data() + ((64 - address % 64) % 64) / sizeof(T);
+    };
     for (std::size_t k = 0; k < l.size(); ++k)
     {
-      this->lights[k].reflection = this->reflection[k].data() + offset;
-      this->lights[k].nDotL = this->nDotL[k].data() + offset;
-      this->lights[k].rDotV = this->rDotV[k].data() + offset;
+      this->lights[k].reflection = at(this->reflection[k]);
+      this->lights[k].nDotL = at(this->nDotL[k]);
+      this->lights[k].rDotV = at(this->rDotV[k]);
     }
     this->scene.lights = this->lights.data();
     this->scene.numberOfLights = this->lights.size();
     this->scene.eye = V3<T>(T(0.5), T(0.5), T(5));
-    this->scene.viewReflection = this->view.data() + offset;
+    this->scene.viewReflection = at(this->view);
     this->scene.invalid = this->invalid.data();
   }
   std::size_t Run(std::size_t begin, std::size_t end)
@@ -273,6 +287,44 @@ TEST(ReflectionVectors, BitIdenticalForAnySplitAndOutputAlignment)
     EXPECT_EQ(std::memcmp(whole.scene.viewReflection, parts.scene.viewReflection, 12 * n), 0);
     EXPECT_EQ(whole.invalid, parts.invalid);
   }
+}
+
+TEST(ReflectionVectors, AlignedOutputsGiveTheSameBitsAsUnalignedOnes)
+{
+  // 64-byte aligned float outputs take the AVX-512F path on CPUs that have it
+  // (whole tiles evaluated in registers); misaligned ones the scratch path.
+  // Both must give the same bits, including the blocks with a point at a
+  // light, a huge light vector or an invalid normal (exact normalization).
+  const std::size_t n = 4096 + 37;
+  std::vector<li::ReflectionLight<float>> lights = TwoLights<float>();
+  lights.push_back(lights[1]);
+  lights[2].position = V3<float>(3e25f, 0.0f, 4e25f); // l.l overflows float everywhere
+  li::ReflectionLight<float> spot;
+  spot.position = V3<float>(0.25f, -0.5f, 0.75f);
+  lights.push_back(spot);
+  Field<float> aligned(n, lights, kAlign64);
+  FillRandom(aligned, 12);
+  aligned.points[3 * 700] = 0.25f; // point 700 is at light 3
+  aligned.points[3 * 700 + 1] = -0.5f;
+  aligned.points[3 * 700 + 2] = 0.75f;
+  aligned.normals[3 * 1234 + 1] = std::numeric_limits<float>::quiet_NaN();
+  Field<float> unaligned(n, lights, 1);
+  unaligned.normals = aligned.normals;
+  unaligned.points = aligned.points;
+  EXPECT_EQ(aligned.Run(0, n), 1u);
+  EXPECT_EQ(unaligned.Run(0, n), 1u);
+  for (std::size_t k = 0; k < lights.size(); ++k)
+  {
+    EXPECT_EQ(std::memcmp(aligned.lights[k].reflection, unaligned.lights[k].reflection, 12 * n), 0)
+      << "light " << k;
+    EXPECT_EQ(std::memcmp(aligned.lights[k].nDotL, unaligned.lights[k].nDotL, 4 * n), 0)
+      << "light " << k;
+    EXPECT_EQ(std::memcmp(aligned.lights[k].rDotV, unaligned.lights[k].rDotV, 4 * n), 0)
+      << "light " << k;
+  }
+  EXPECT_EQ(aligned.R(3, 700), V3<float>(0.0f)) << "the point at the light";
+  EXPECT_NEAR(aligned.lights[2].nDotL[5], 0.0f, 1.0f) << "finite";
+  EXPECT_TRUE(std::isfinite(aligned.lights[2].nDotL[5]));
 }
 
 TEST(ReflectionVectors, OnlyRequestedArraysAreWritten)

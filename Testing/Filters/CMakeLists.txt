@@ -44,3 +44,8 @@ li_add_gtest(TestDeterminism
   SOURCES TestDeterminism.cxx
   LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
   LABELS filters)
+
+li_add_gtest(TestArrayRecycler
+  SOURCES TestArrayRecycler.cxx
+  LIBRARIES LocalIllumination::Filters VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
+  LABELS filters)

@@ -65,7 +65,10 @@ struct ReflectionScene
  * point's inputs, so it is bit-identical for any split of the points into
  * ranges (threads), any order of calls and any of the clones. Float outputs
  * are written with streaming (non-temporal) stores, followed by a store
- * fence before returning: they are not left in the caches.
+ * fence before returning: they are not left in the caches. On CPUs with
+ * AVX-512F, float outputs that start on a 64-byte boundary are fastest: each
+ * light is then evaluated in registers and streamed a whole cache line per
+ * store (the same bits as any other path).
  *
  * Instantiated for T = float (float inputs and outputs) and T = double (any
  * mix of float and double inputs and outputs).
