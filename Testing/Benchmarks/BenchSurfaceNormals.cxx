@@ -112,6 +112,41 @@ std::string UtcNow()
   return buf;
 }
 
+// ---------------------------------------------------------------- bounds
+/**
+ * Lower bounds for any method that sums face contributions into the faces'
+ * corners (every weighting: ours, the plain loop, VTK's), on 2 threads. Each
+ * thread takes half of the triangles and sums into its own zeroed sums; no
+ * merge of the halves, no normalization, no weights. ReadPoints false: the
+ * scatter alone, a constant vector added at the three corners. ReadPoints
+ * true: the memory-access skeleton of the pass, the three corner points read
+ * and their sum added at the three corners (no cross product). Triangles only.
+ */
+template<bool ReadPoints>
+void AccumulationBound(const bench::Mesh& m,
+  std::vector<glm::vec3>& sums0,
+  std::vector<glm::vec3>& sums1)
+{
+  const std::int64_t* c = m.connectivity.data();
+  const glm::vec3* p = m.points.data();
+  const std::size_t cells = m.Cells();
+  auto scatter = [c, p](std::size_t begin, std::size_t end, std::vector<glm::vec3>& sums)
+  {
+    std::fill(sums.begin(), sums.end(), glm::vec3(0.0f));
+    for (std::size_t t = begin; t < end; ++t)
+    {
+      const std::int64_t a = c[3 * t], b = c[3 * t + 1], d = c[3 * t + 2];
+      const glm::vec3 n = ReadPoints ? p[a] + p[b] + p[d] : glm::vec3(1.0f, 2.0f, 3.0f);
+      sums[a] += n;
+      sums[b] += n;
+      sums[d] += n;
+    }
+  };
+  std::thread other([&] { scatter(0, cells / 2, sums0); });
+  scatter(cells / 2, cells, sums1);
+  other.join();
+}
+
 // ---------------------------------------------------------------- peers
 /// The plain serial area-weighted scatter loop: unnormalized cross products
 /// summed into the output in float, then normalized. Triangles only.
@@ -181,6 +216,8 @@ public:
   bench::TriadResult triad1, triad2;
   std::string open3d; ///< path of BenchSurfaceNormalsOpen3D, empty if not built
   std::vector<Row> rows;
+  std::map<std::string, double> scatterBoundMs;  ///< per mesh spec: AccumulationBound<false>
+  std::map<std::string, double> skeletonBoundMs; ///< per mesh spec: AccumulationBound<true>
   bool oursOnly = false; ///< skip Open3D, VTK and VTK-m (quick checks of the kernels)
 
   void RunMesh(bench::Mesh& mesh)
@@ -272,6 +309,14 @@ public:
       std::fill(normals.begin(), normals.end(), glm::vec3(0.0f));
       const auto t = bench::TimeCalls([&] { PlainAreaWeighted(mesh, normals); }, fastRuns);
       finish(row, t, mesh.points.data(), normals.data(), normals.size());
+    }
+    // The accumulation bounds (2 threads).
+    {
+      std::vector<glm::vec3> sums0(mesh.points.size()), sums1(mesh.points.size());
+      this->scatterBoundMs[base.spec] =
+        bench::TimeCalls([&] { AccumulationBound<false>(mesh, sums0, sums1); }, fastRuns).medianMs;
+      this->skeletonBoundMs[base.spec] =
+        bench::TimeCalls([&] { AccumulationBound<true>(mesh, sums0, sums1); }, fastRuns).medianMs;
     }
 
     // Open3D, in its own process, on one thread (OMP_NUM_THREADS=2 measured
@@ -523,9 +568,15 @@ public:
     md << "## Targets: Max-weighted point normals on the largest meshes\n\n"
        << "Target: within 3x of the floor on 2 threads, and at least 2x faster than the plain "
           "serial area-weighted loop.\n\n"
+       << "Bounds, on 2 threads, for every method that sums face contributions at the faces' "
+          "corners (each thread takes half of the triangles into its own sums: no merge, no "
+          "weights, no normalization; `AccumulationBound` in this file): `scatter` adds a "
+          "constant vector at the three corners; `skeleton` reads the three corner points and "
+          "adds their sum at the three corners, the memory accesses of the pass without its "
+          "arithmetic. Each is shown as ms / x floor.\n\n"
        << "| mesh | triangles | li::PointNormals Max | threads | ms | floor ms | x floor "
-          "(<= 3) | plain loop ms | speed-up (>= 2) | met |\n"
-       << "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+          "(<= 3) | plain loop ms | speed-up (>= 2) | scatter bound | skeleton bound | met |\n"
+       << "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
     for (const auto& spec : this->LargestSpecs())
     {
       const Row* plain = this->Peer(spec, "plain");
@@ -544,8 +595,20 @@ public:
           md << "| " << r->family << " | " << r->triangles << " | " << r->accumulation << " sums"
              << (dbl ? " (default)" : "") << " | " << threads << " | " << Ms(r->time.medianMs)
              << " | " << Ms(r->floorMs) << " | " << Num(xf) << " | " << Ms(plain->time.medianMs)
-             << " | " << Num(up) << " | "
-             << (target ? (xf <= 3 && up >= 2
+             << " | " << Num(up) << " | ";
+          for (const auto* bounds : { &this->scatterBoundMs, &this->skeletonBoundMs })
+          {
+            const auto bound = bounds->find(spec);
+            if (bound != bounds->end() && threads == 2)
+            {
+              md << Ms(bound->second) << " / " << Num(bound->second / r->floorMs) << "x | ";
+            }
+            else
+            {
+              md << " | ";
+            }
+          }
+          md << (target ? (xf <= 3 && up >= 2
                               ? "yes"
                               : (xf <= 3 ? "floor only" : (up >= 2 ? "speed-up only" : "no")))
                         : "(1 thread: not a target)")
