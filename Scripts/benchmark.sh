@@ -30,11 +30,10 @@ out="$here/Testing/Benchmarks/SurfaceNormals"
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotSurfaceNormals.py" "$out.csv" "$out.png"
 echo "benchmark: $out.md, $out.csv, $out.png"
 
-# Reflection vectors and the CPU Phong twin against the memory floor. Page
-# faults are expensive on these VMs: keep freed memory in the heap so that the
-# kernels, not first-touch faults of each run's fresh output arrays, are timed.
-GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967295:glibc.malloc.trim_threshold=17179869184 \
-  "$build/Testing/Benchmarks/BenchReflectionVectors" \
+# Reflection vectors and the CPU Phong twin against the memory floor: medians
+# of re-executions (the filters reuse their output arrays), and the first
+# execution, which allocates them, in its own column.
+"$build/Testing/Benchmarks/BenchReflectionVectors" \
   --benchmark_out="$here/Testing/Benchmarks/ReflectionVectors.json" --benchmark_out_format=json
 /usr/bin/python3 "$here/Testing/Benchmarks/BenchmarkTable.py" "$here/Testing/Benchmarks/ReflectionVectors.json" \
   "$here/Testing/Benchmarks/ReflectionVectors.md" "Reflection vectors and CPU Phong" "bash Scripts/benchmark.sh"

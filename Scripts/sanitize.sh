@@ -14,7 +14,7 @@ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATI
   { cat "$build.configure.log"; exit 1; }
 tests=(Core/TestCore Filters/TestImplicitNormals Filters/TestPhongLobeSource Filters/TestPhongMapping
   Filters/TestPhongShading Filters/TestReflectionVectors Filters/TestSurfaceNormals
-  Filters/TestBadInput Filters/TestDeterminism)
+  Filters/TestBadInput Filters/TestDeterminism Filters/TestArrayRecycler)
 # Render tests: leak checks off (Mesa's llvmpipe keeps its JIT and screen
 # caches until exit, uninstrumented, so their leaks cannot be attributed).
 render=(Rendering/TestImageCompare Rendering/TestStockRendering Rendering/TestPhongMapper

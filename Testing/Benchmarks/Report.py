@@ -89,9 +89,10 @@ for b in reflection["benchmarks"]:
     if b.get("run_type") == "aggregate" or "x_floor" not in b:
         continue
     if b["name"].startswith("Reflection"):
-        lines.append("| #4 reflection | %s: <= 2x floor | %s ms: %sx floor | %s |" % (
-            b["name"].split("/iterations")[0], fmt(b["median_ms"]), fmt(b["x_floor"]),
-            "yes" if b["x_floor"] <= 2 else "no"))
+        lines.append("| #4 reflection | %s: <= 2x floor | %s ms: %sx floor (a re-execution; the first, "
+                     "which allocates the output arrays: %s ms) | %s |" % (
+                         b["name"].split("/iterations")[0], fmt(b["median_ms"]), fmt(b["x_floor"]),
+                         fmt(b.get("first_ms", float("nan"))), "yes" if b["x_floor"] <= 2 else "no"))
 
 mapper = list(csv.DictReader(open(path("PhongMapper.csv"))))
 frames = {}
