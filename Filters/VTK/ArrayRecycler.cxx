@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ArrayRecycler.h"
 
+#include "vtkAOSDataArrayTemplate.h"
+#include "vtkBuffer.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
@@ -60,6 +62,47 @@ vtkSmartPointer<vtkDataArray> NewAlignedArray(int components, vtkIdType tuples)
     vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return a;
 }
+/**
+ * The number of owners of the memory behind an array of type T.
+ * vtkAOSDataArrayTemplate::ShallowCopy shares its vtkBuffer, so an array that
+ * only the recycler references may still have its memory in use by a
+ * shallow copy elsewhere. The buffer is protected and VTK 9.2 has no
+ * accessor; a member pointer named through this derived class reads it.
+ */
+template<typename T>
+struct BufferOwners : vtkAOSDataArrayTemplate<T>
+{
+  static int Count(vtkDataArray* array)
+  {
+    auto* a = vtkAOSDataArrayTemplate<T>::FastDownCast(array);
+    if (!a)
+    {
+      return 2; // not an array the recycler made: never reused
+    }
+    vtkBuffer<T>* vtkAOSDataArrayTemplate<T>::*buffer = &BufferOwners::Buffer;
+    return (a->*buffer)->GetReferenceCount();
+  }
+};
+
+/// True when nothing but the recycler uses the array or its memory.
+bool Free(vtkDataArray* a)
+{
+  if (a->GetReferenceCount() != 1)
+  {
+    return false;
+  }
+  switch (a->GetDataType())
+  {
+    case VTK_FLOAT:
+      return BufferOwners<float>::Count(a) == 1;
+    case VTK_DOUBLE:
+      return BufferOwners<double>::Count(a) == 1;
+    case VTK_UNSIGNED_CHAR:
+      return BufferOwners<unsigned char>::Count(a) == 1;
+    default:
+      return false;
+  }
+}
 } // namespace
 
 vtkSmartPointer<vtkDataArray> ArrayRecycler::Take(int dataType,
@@ -70,9 +113,8 @@ vtkSmartPointer<vtkDataArray> ArrayRecycler::Take(int dataType,
   for (Entry& e : this->Entries)
   {
     vtkDataArray* a = e.array;
-    if (e.execution != this->Execution && a->GetReferenceCount() == 1 &&
-      a->GetDataType() == dataType && a->GetNumberOfComponents() == components &&
-      a->GetNumberOfTuples() == tuples)
+    if (e.execution != this->Execution && a->GetDataType() == dataType &&
+      a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == tuples && Free(a))
     {
       e.execution = this->Execution;
       a->SetName(name);
@@ -99,6 +141,10 @@ vtkSmartPointer<vtkDataArray> ArrayRecycler::Take(int dataType,
       a = NewAlignedArray<vtkFloatArray>(components, tuples);
       break;
   }
+  if (a->GetNumberOfTuples() != tuples)
+  {
+    return nullptr; // out of memory (VTK has reported it)
+  }
   a->SetName(name);
   this->Entries.push_back({ a, this->Execution });
   return a;
@@ -110,10 +156,7 @@ void ArrayRecycler::EndExecution()
   this->Entries.erase(std::remove_if(this->Entries.begin(),
                         this->Entries.end(),
                         [now](const Entry& e)
-                        {
-                          const bool free = e.array->GetReferenceCount() == 1;
-                          return (free && e.execution != now) || e.execution + 1 < now;
-                        }),
+                        { return (e.execution != now && Free(e.array)) || e.execution + 1 < now; }),
     this->Entries.end());
   ++this->Execution;
 }

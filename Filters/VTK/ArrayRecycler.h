@@ -21,11 +21,13 @@ namespace detail
 
 /**
  * Hands out output arrays, reusing the allocation of an array from an earlier
- * execution when nothing but the recycler references it any more (reference
- * count 1): re-executing then writes into memory that is already mapped, and
- * pays no allocation or first-touch page faults (for 4M points and 8 lights
- * that is 670 MB of fresh pages per execution). An array still held elsewhere
- * (a downstream filter's output, a user's smart pointer) is never touched.
+ * execution when nothing but the recycler uses it any more: neither the array
+ * (reference count 1) nor its memory (the vtkBuffer that
+ * vtkAOSDataArrayTemplate::ShallowCopy shares). Re-executing then writes into
+ * memory that is already mapped, and pays no allocation or first-touch page
+ * faults (for 4M points and 8 lights that is 670 MB of fresh pages per
+ * execution). An array still used elsewhere (a downstream filter's output, a
+ * shallow copy, a user's smart pointer) is never touched.
  *
  * Every element of a handed-out array must be written by its caller: a
  * reused array keeps its old values until then.
@@ -33,8 +35,12 @@ namespace detail
  * Arrays handed out in one execution are kept until the end of the next one,
  * so that a downstream filter which still holds them when this filter
  * re-executes (ParaView's representations do) has released them by the
- * execution after; the recycler then holds at most the arrays of its last two
- * executions, and drops any it did not reuse as soon as they are free.
+ * execution after. At the end of each execution the recycler drops the free
+ * arrays it did not reuse, and keeps the arrays of that execution and those
+ * of the previous one still in use elsewhere. The price of reuse: between
+ * executions it may keep one set of output arrays that nothing else uses
+ * (in ParaView, the set the representation released after the last
+ * execution); Clear() releases them.
  */
 class ArrayRecycler
 {
@@ -44,14 +50,16 @@ public:
    * `components` components and `tuples` tuples, named `name`: a free array of
    * the same type and shape from an earlier execution (renamed, marked
    * modified), else a new one, 64-byte aligned (2 MiB aligned with
-   * transparent huge pages from 2 MiB up, on Linux).
+   * transparent huge pages from 2 MiB up, on Linux). Null when the memory
+   * cannot be allocated.
    */
   vtkSmartPointer<vtkDataArray> Take(int dataType,
     const char* name,
     int components,
     vtkIdType tuples);
 
-  /// The end of an execution: drops the arrays that are free and were not reused.
+  /// The end of an execution: drops the free arrays it did not reuse, and those of
+  /// earlier executions than the previous one.
   void EndExecution();
 
   /// Drops every array (those held elsewhere live on with their holders).

@@ -82,12 +82,15 @@ vtkSmartPointer<vtkDataArray> vtkLightingAlgorithm::NewOutputArray(int dataType,
   int components,
   vtkIdType tuples)
 {
-  if (this->ReuseOutputArrays)
+  li::vtk::detail::ArrayRecycler fresh; // with reuse off: hands out a new array and forgets it
+  vtkSmartPointer<vtkDataArray> a =
+    (this->ReuseOutputArrays ? *this->Recycler : fresh).Take(dataType, name, components, tuples);
+  if (!a)
   {
-    return this->Recycler->Take(dataType, name, components, tuples);
+    vtkErrorMacro("Cannot allocate the output array \"" << name << "\" (" << tuples << " tuples of "
+                                                        << components << " components).");
   }
-  li::vtk::detail::ArrayRecycler fresh; // hands out a new array and forgets it
-  return fresh.Take(dataType, name, components, tuples);
+  return a;
 }
 
 vtkMTimeType vtkLightingAlgorithm::GetMTime()

@@ -125,10 +125,13 @@ public:
    * camera moves, with outputs of the same shape; a reused array is already
    * mapped, so re-executing pays no allocation and no first-touch page
    * faults, which on a large output cost more than the pass itself (see the
-   * benchmark). Arrays still held elsewhere (a downstream filter's output, a
-   * user's smart pointer) are never written to. The filter keeps at most the
-   * arrays of its last two executions. Turning this off releases the arrays
-   * kept for reuse. Default: true.
+   * benchmark). Arrays still used elsewhere (a downstream filter's output, a
+   * shallow copy sharing their memory, a user's smart pointer) are never
+   * written to. The filter keeps at most the arrays of its last two
+   * executions; between executions that can include one set of arrays nothing
+   * else uses (in ParaView, those the representation released after the last
+   * execution). Turning this off releases the arrays kept for reuse. Default:
+   * true.
    */
   virtual void SetReuseOutputArrays(bool reuse);
   vtkGetMacro(ReuseOutputArrays, bool);
@@ -173,7 +176,8 @@ protected:
    * A point array for the output, of `dataType` (VTK_FLOAT, VTK_DOUBLE or
    * VTK_UNSIGNED_CHAR): reused from an earlier execution when
    * ReuseOutputArrays is on and a free array of that shape exists, else new.
-   * The caller must write every element.
+   * The caller must write every element. Null, with an error, when the
+   * memory cannot be allocated.
    */
   vtkSmartPointer<vtkDataArray> NewOutputArray(int dataType,
     const char* name,

@@ -229,6 +229,10 @@ int vtkPhongShading::RequestData(vtkInformation*,
       mask = vtkUnsignedCharArray::SafeDownCast(
         this->NewOutputArray(VTK_UNSIGNED_CHAR, "InvalidNormals", 1, n));
     }
+    if (!color || (this->GenerateUnsignedCharColors && !rgb) || (this->ReportInvalid && !mask))
+    {
+      return false; // NewOutputArray has reported it
+    }
     if (n > 0)
     {
       li::vtk::detail::WithTuples(inputs.normals,

@@ -176,6 +176,7 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
       (this->OutputPrecision == DEFAULT_PRECISION && normals &&
         normals->GetDataType() == VTK_DOUBLE);
     std::vector<vtkSmartPointer<vtkDataArray>> arrays;
+    bool allocated = true;
     auto make = [&](bool wanted, const std::string& name, int components) -> vtkDataArray*
     {
       if (!wanted)
@@ -184,6 +185,7 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
       }
       arrays.push_back(
         this->NewOutputArray(useDouble ? VTK_DOUBLE : VTK_FLOAT, name.c_str(), components, n));
+      allocated = allocated && arrays.back();
       return arrays.back();
     };
     std::vector<vtkDataArray*> refl(lights.size()), ndl(lights.size()), rdv(lights.size());
@@ -200,6 +202,11 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     {
       mask = vtkUnsignedCharArray::SafeDownCast(
         this->NewOutputArray(VTK_UNSIGNED_CHAR, "InvalidNormals", 1, n));
+      allocated = allocated && mask;
+    }
+    if (!allocated)
+    {
+      return false; // NewOutputArray has reported it
     }
     auto run = [&](auto outTag)
     {

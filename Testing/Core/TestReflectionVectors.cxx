@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <vector>
@@ -292,9 +293,17 @@ TEST(ReflectionVectors, BitIdenticalForAnySplitAndOutputAlignment)
 TEST(ReflectionVectors, AlignedOutputsGiveTheSameBitsAsUnalignedOnes)
 {
   // 64-byte aligned float outputs take the AVX-512F path on CPUs that have it
-  // (whole tiles evaluated in registers); misaligned ones the scratch path.
-  // Both must give the same bits, including the blocks with a point at a
-  // light, a huge light vector or an invalid normal (exact normalization).
+  // (whole tiles evaluated in registers, LightTile16); misaligned ones the
+  // scratch path. Both must give the same bits, including the blocks with a
+  // point at a light, a light vector that overflows float or an invalid
+  // normal (exact normalization), lights without r.v (LightTile16<false>) or
+  // without some outputs, and any split of the points into ranges.
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (!__builtin_cpu_supports("avx512f"))
+  {
+    std::cout << "note: this CPU has no AVX-512F; the aligned path is the portable one\n";
+  }
+#endif
   const std::size_t n = 4096 + 37;
   std::vector<li::ReflectionLight<float>> lights = TwoLights<float>();
   lights.push_back(lights[1]);
@@ -302,6 +311,8 @@ TEST(ReflectionVectors, AlignedOutputsGiveTheSameBitsAsUnalignedOnes)
   li::ReflectionLight<float> spot;
   spot.position = V3<float>(0.25f, -0.5f, 0.75f);
   lights.push_back(spot);
+  lights.push_back(lights[0]); // 4: a distant light without r.v
+  lights.push_back(lights[1]); // 5: a point light without r.v or n.l
   Field<float> aligned(n, lights, kAlign64);
   FillRandom(aligned, 12);
   aligned.points[3 * 700] = 0.25f; // point 700 is at light 3
@@ -311,20 +322,47 @@ TEST(ReflectionVectors, AlignedOutputsGiveTheSameBitsAsUnalignedOnes)
   Field<float> unaligned(n, lights, 1);
   unaligned.normals = aligned.normals;
   unaligned.points = aligned.points;
-  EXPECT_EQ(aligned.Run(0, n), 1u);
+  for (Field<float>* f : { &aligned, &unaligned })
+  {
+    f->lights[4].rDotV = nullptr;
+    f->lights[5].rDotV = nullptr;
+    f->lights[5].nDotL = nullptr;
+  }
   EXPECT_EQ(unaligned.Run(0, n), 1u);
+  const std::vector<std::size_t> cuts = {
+    0, 256, 1001, 2048, 2049, 4000, n
+  }; // ranges of every alignment
+  std::size_t invalid = 0;
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c)
+  {
+    invalid += aligned.Run(cuts[c], cuts[c + 1]);
+  }
+  EXPECT_EQ(invalid, 1u);
   for (std::size_t k = 0; k < lights.size(); ++k)
   {
     EXPECT_EQ(std::memcmp(aligned.lights[k].reflection, unaligned.lights[k].reflection, 12 * n), 0)
       << "light " << k;
-    EXPECT_EQ(std::memcmp(aligned.lights[k].nDotL, unaligned.lights[k].nDotL, 4 * n), 0)
-      << "light " << k;
-    EXPECT_EQ(std::memcmp(aligned.lights[k].rDotV, unaligned.lights[k].rDotV, 4 * n), 0)
-      << "light " << k;
+    if (aligned.lights[k].nDotL)
+    {
+      EXPECT_EQ(std::memcmp(aligned.lights[k].nDotL, unaligned.lights[k].nDotL, 4 * n), 0)
+        << "light " << k;
+    }
+    if (aligned.lights[k].rDotV)
+    {
+      EXPECT_EQ(std::memcmp(aligned.lights[k].rDotV, unaligned.lights[k].rDotV, 4 * n), 0)
+        << "light " << k;
+    }
   }
-  EXPECT_EQ(aligned.R(3, 700), V3<float>(0.0f)) << "the point at the light";
-  EXPECT_NEAR(aligned.lights[2].nDotL[5], 0.0f, 1.0f) << "finite";
-  EXPECT_TRUE(std::isfinite(aligned.lights[2].nDotL[5]));
+  EXPECT_EQ(std::memcmp(aligned.scene.viewReflection, unaligned.scene.viewReflection, 12 * n), 0);
+  // And both are right: the point at light 3 gets zero for it; light 2's
+  // vector, normalized exactly, is (0.6, 0, 0.8) to float precision.
+  EXPECT_EQ(aligned.R(3, 700), V3<float>(0.0f));
+  const glm::dvec3 nn =
+    glm::normalize(glm::dvec3(aligned.normals[15], aligned.normals[16], aligned.normals[17]));
+  EXPECT_NEAR(aligned.lights[2].nDotL[5], glm::dot(nn, glm::dvec3(0.6, 0.0, 0.8)), 1e-6);
+  EXPECT_TRUE(std::all_of(
+    aligned.nDotL[5].begin(), aligned.nDotL[5].end(), [](float x) { return x == -7.0f; }))
+    << "an output that is not requested was written";
 }
 
 TEST(ReflectionVectors, OnlyRequestedArraysAreWritten)

@@ -2,12 +2,13 @@
 // The output-array recycling of vtkReflectionVectors and vtkPhongShading
 // (vtkLightingAlgorithm::ReuseOutputArrays, ArrayRecycler.h): a re-execution
 // writes into the memory of a free array from an earlier execution, gives the
-// same values as a fresh filter, never writes into an array held elsewhere,
-// and keeps no array longer than two executions.
+// same values as a fresh filter, never writes into an array (or memory) held
+// elsewhere, and keeps no array longer than two executions.
 #include "vtkPhongShading.h"
 #include "vtkReflectionVectors.h"
 
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
@@ -28,9 +29,9 @@
 
 namespace
 {
-/// A sphere with normals; point 7 gets a NaN normal (its outputs must be
+/// A sphere with normals; point `bad` gets a NaN normal (its outputs must be
 /// rewritten to zero in a reused array too).
-vtkSmartPointer<vtkPolyData> Sphere(int resolution)
+vtkSmartPointer<vtkPolyData> Sphere(int resolution, vtkIdType bad = 7)
 {
   vtkNew<vtkSphereSource> source;
   source->SetThetaResolution(resolution);
@@ -39,7 +40,7 @@ vtkSmartPointer<vtkPolyData> Sphere(int resolution)
   auto sphere = vtkSmartPointer<vtkPolyData>::New();
   sphere->DeepCopy(source->GetOutput());
   sphere->GetPointData()->GetNormals()->SetTuple3(
-    7, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+    bad, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
   return sphere;
 }
 
@@ -57,11 +58,12 @@ vtkSmartPointer<vtkLightCollection> Lights(double x)
   return lights;
 }
 
-void Configure(vtkReflectionVectors* filter, vtkPolyData* input, double lightX)
+/// The settings of one execution; `x` moves the lights and the eye.
+void Configure(vtkReflectionVectors* filter, vtkPolyData* input, double x)
 {
   filter->SetInputData(input);
-  filter->SetLights(Lights(lightX));
-  filter->SetEyePosition(0.3, 0.2, 4.0);
+  filter->SetLights(Lights(x));
+  filter->SetEyePosition(0.3 * x, 0.2, 4.0);
   filter->ComputeViewReflectionOn();
   filter->ReportInvalidOn();
 }
@@ -127,16 +129,21 @@ TEST(ArrayRecycler, AReExecutionWritesIntoTheFreeArraysOfTheLastOne)
       << name << ": output arrays start on a cache line (the AVX-512F path needs it)";
   }
 
-  filter->SetLights(Lights(-3.0)); // a light moved: same shape, new values
+  // The lights and the eye moved, and another point has the bad normal: the
+  // same shapes, new values in every array.
+  vtkSmartPointer<vtkPolyData> moved = Sphere(40, 12);
+  Configure(filter, moved, -3.0);
   filter->Update();
   EXPECT_EQ(filter->GetNumberOfReusedArrays(), static_cast<vtkIdType>(kAdded.size()));
   for (std::size_t k = 0; k < kAdded.size(); ++k)
   {
     EXPECT_EQ(Array(filter, kAdded[k].c_str())->GetVoidPointer(0), memory[k]) << kAdded[k];
   }
-  ExpectSameAsFresh(filter, sphere, -3.0);
-  EXPECT_EQ(Array(filter, "InvalidNormals")->GetComponent(7, 0), 1.0);
-  EXPECT_EQ(Array(filter, "NdotL_0")->GetComponent(7, 0), 0.0);
+  ExpectSameAsFresh(filter, moved, -3.0);
+  EXPECT_EQ(Array(filter, "InvalidNormals")->GetComponent(7, 0), 0.0);
+  EXPECT_EQ(Array(filter, "InvalidNormals")->GetComponent(12, 0), 1.0);
+  EXPECT_EQ(Array(filter, "NdotL_0")->GetComponent(12, 0), 0.0);
+  EXPECT_NE(Array(filter, "NdotL_0")->GetComponent(7, 0), 0.0);
 }
 
 TEST(ArrayRecycler, AnArrayHeldElsewhereIsNeverWritten)
@@ -148,10 +155,31 @@ TEST(ArrayRecycler, AnArrayHeldElsewhereIsNeverWritten)
   vtkSmartPointer<vtkDataArray> held = Array(filter, "Reflection_0");
   const std::vector<double> before = Values(held);
 
-  filter->SetLights(Lights(-3.0));
+  Configure(filter, sphere, -3.0);
   filter->Update();
   EXPECT_EQ(Values(held), before) << "an array the user still holds was overwritten";
   EXPECT_NE(Array(filter, "Reflection_0"), held.Get());
+  EXPECT_EQ(filter->GetNumberOfReusedArrays(), static_cast<vtkIdType>(kAdded.size() - 1));
+  ExpectSameAsFresh(filter, sphere, -3.0);
+}
+
+TEST(ArrayRecycler, MemoryHeldByAShallowCopyIsNeverWritten)
+{
+  // vtkAOSDataArrayTemplate::ShallowCopy shares the memory (the vtkBuffer),
+  // not the array: the array's own reference count is back to 1 while its
+  // memory is still in use.
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(30);
+  vtkNew<vtkReflectionVectors> filter;
+  Configure(filter, sphere, 2.0);
+  filter->Update();
+  vtkNew<vtkFloatArray> copy;
+  copy->ShallowCopy(Array(filter, "Reflection_0"));
+  ASSERT_EQ(copy->GetVoidPointer(0), Array(filter, "Reflection_0")->GetVoidPointer(0));
+  const std::vector<double> before = Values(copy);
+
+  Configure(filter, sphere, -3.0);
+  filter->Update();
+  EXPECT_EQ(Values(copy), before) << "memory a shallow copy shares was overwritten";
   EXPECT_EQ(filter->GetNumberOfReusedArrays(), static_cast<vtkIdType>(kAdded.size() - 1));
   ExpectSameAsFresh(filter, sphere, -3.0);
 }
@@ -169,7 +197,7 @@ TEST(ArrayRecycler, ADownstreamHolderDelaysReuseByOneExecution)
   std::vector<vtkIdType> reused;
   for (int execution = 0; execution < 4; ++execution)
   {
-    filter->SetLights(Lights(1.0 + execution));
+    Configure(filter, sphere, 1.0 + execution);
     filter->Update();
     downstream->ShallowCopy(filter->GetOutputDataObject(0)); // releases the previous copy
     reused.push_back(filter->GetNumberOfReusedArrays());
@@ -209,12 +237,11 @@ TEST(ArrayRecycler, TurningReuseOffReleasesTheKeptArrays)
 
 TEST(ArrayRecycler, PhongShadingReusesItsColours)
 {
-  vtkSmartPointer<vtkPolyData> sphere = Sphere(40);
-  auto run = [&](vtkPhongShading* f, double lightX)
+  auto run = [&](vtkPhongShading* f, double x)
   {
-    f->SetInputData(sphere);
-    f->SetLights(Lights(lightX));
-    f->SetEyePosition(0.3, 0.2, 4.0);
+    f->SetInputData(Sphere(40, x > 0 ? 7 : 12)); // the bad normal moves too
+    f->SetLights(Lights(x));
+    f->SetEyePosition(0.3 * x, 0.2, 4.0);
     f->GetProperty()->SetSpecular(0.4);
     f->GenerateUnsignedCharColorsOn();
     f->ReportInvalidOn();

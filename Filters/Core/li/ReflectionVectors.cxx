@@ -23,7 +23,8 @@
 /// directly, without the scratch round trip, so the arithmetic overlaps the
 /// stores. Both use the same IEEE operations in the same order as the
 /// portable loops: the same bits.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(LI_NO_SIMD_CLONES)
+#if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__)) &&      \
+  !defined(LI_NO_SIMD_CLONES)
 #include <immintrin.h>
 #define LI_AVX512_STORES 1
 #endif
