@@ -4,8 +4,10 @@
 // extreme values included. Checks: every output finite; reflections unit or
 // (0, 0, 0); cosines in [-1, 1]; invalid points (zero or non-finite normal,
 // non-finite point) have all-zero outputs and are counted exactly; and a
-// second evaluation split into two ranges at a decoded point gives the same
-// bits (the split invariance that makes threads deterministic).
+// second evaluation split into two ranges at a decoded point, into outputs
+// that are misaligned where the first's start on 64-byte boundaries, gives
+// the same bits (the split invariance that makes threads deterministic, and
+// the agreement of the AVX-512F register path with the portable one).
 #include "FuzzInput.h"
 
 #include "li/ReflectionVectors.h"
@@ -15,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
 #include <vector>
 
 namespace
@@ -27,56 +30,67 @@ using li::fuzz::FuzzInput;
   std::abort();
 }
 
-/// Outputs of one evaluation.
+/// Outputs of one evaluation. aligned: every output array starts on a 64-byte
+/// boundary (the AVX-512F register path of li::ReflectionVectors); else one
+/// element past one (the portable path).
 template<typename T>
 struct Outputs
 {
+  static constexpr std::size_t kSlack = 64 / sizeof(T) + 1;
+  std::size_t n;
   std::vector<std::vector<T>> reflection, nDotL, rDotV;
   std::vector<T> view;
   std::vector<std::uint8_t> invalid;
   std::vector<li::ReflectionLight<T>> lights;
   li::ReflectionScene<T> scene;
 
-  Outputs(std::size_t n,
+  Outputs(std::size_t count,
     const std::vector<li::ReflectionLight<T>>& l,
-    const li::ReflectionScene<T>& s)
-    : reflection(l.size(), std::vector<T>(3 * n, T(-7)))
-    , nDotL(l.size(), std::vector<T>(n, T(-7)))
-    , rDotV(l.size(), std::vector<T>(n, T(-7)))
-    , view(3 * n, T(-7))
-    , invalid(n, 7)
+    const li::ReflectionScene<T>& s,
+    bool aligned)
+    : n(count)
+    , reflection(l.size(), std::vector<T>(3 * count + kSlack, T(-7)))
+    , nDotL(l.size(), std::vector<T>(count + kSlack, T(-7)))
+    , rDotV(l.size(), std::vector<T>(count + kSlack, T(-7)))
+    , view(3 * count + kSlack, T(-7))
+    , invalid(count, 7)
     , lights(l)
     , scene(s)
   {
+    auto at = [aligned](std::vector<T>& a)
+    {
+      const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(a.data());
+      return a.data() + ((64 - address % 64) % 64) / sizeof(T) + (aligned ? 0 : 1);
+    };
     for (std::size_t k = 0; k < l.size(); ++k)
     {
-      this->lights[k].reflection = this->reflection[k].data();
-      this->lights[k].nDotL = this->nDotL[k].data();
-      this->lights[k].rDotV = this->rDotV[k].data();
+      this->lights[k].reflection = at(this->reflection[k]);
+      this->lights[k].nDotL = at(this->nDotL[k]);
+      this->lights[k].rDotV = at(this->rDotV[k]);
     }
     this->scene.lights = this->lights.data();
     this->scene.numberOfLights = this->lights.size();
-    this->scene.viewReflection = this->view.data();
+    this->scene.viewReflection = at(this->view);
     this->scene.invalid = this->invalid.data();
   }
 
   /// Bit-identical outputs.
   bool operator==(const Outputs& o) const
   {
-    auto same = [](const std::vector<T>& a, const std::vector<T>& b)
-    {
-      return a.size() == b.size() &&
-        (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-    };
+    auto same = [](const T* a, const T* b, std::size_t count)
+    { return count == 0 || std::memcmp(a, b, count * sizeof(T)) == 0; };
     for (std::size_t k = 0; k < this->lights.size(); ++k)
     {
-      if (!same(this->reflection[k], o.reflection[k]) || !same(this->nDotL[k], o.nDotL[k]) ||
-        !same(this->rDotV[k], o.rDotV[k]))
+      const li::ReflectionLight<T>& a = this->lights[k];
+      const li::ReflectionLight<T>& b = o.lights[k];
+      if (!same(a.reflection, b.reflection, 3 * this->n) || !same(a.nDotL, b.nDotL, this->n) ||
+        !same(a.rDotV, b.rDotV, this->n))
       {
         return false;
       }
     }
-    return same(this->view, o.view) && this->invalid == o.invalid;
+    return same(this->scene.viewReflection, o.scene.viewReflection, 3 * this->n) &&
+      this->invalid == o.invalid;
   }
 };
 
@@ -134,7 +148,7 @@ void Run(FuzzInput& in)
   const li::NormalResult<T> e = li::SafeNormalize(scene.eye);
   scene.toEye = e.Ok() ? e.normal : li::Vec3<T>(T(0), T(0), T(1));
 
-  Outputs<T> whole(n, lights, scene);
+  Outputs<T> whole(n, lights, scene, /*aligned=*/true);
   const std::size_t invalid =
     li::ReflectionVectors<T, T, T, T>(normals.data(), points.data(), 0, n, whole.scene);
   std::size_t flagged = 0;
@@ -145,15 +159,15 @@ void Run(FuzzInput& in)
       Fail("mask not written", i);
     }
     flagged += whole.invalid[i];
-    CheckUnitOrZero(&whole.view[3 * i], i);
+    CheckUnitOrZero(whole.scene.viewReflection + 3 * i, i);
     for (std::size_t k = 0; k < lights.size(); ++k)
     {
-      CheckUnitOrZero(&whole.reflection[k][3 * i], i);
-      CheckCosine(whole.nDotL[k][i], i);
-      CheckCosine(whole.rDotV[k][i], i);
+      const li::ReflectionLight<T>& l = whole.lights[k];
+      CheckUnitOrZero(l.reflection + 3 * i, i);
+      CheckCosine(l.nDotL[i], i);
+      CheckCosine(l.rDotV[i], i);
       if (whole.invalid[i] &&
-        (whole.nDotL[k][i] != T(0) || whole.rDotV[k][i] != T(0) ||
-          whole.reflection[k][3 * i] != T(0)))
+        (l.nDotL[i] != T(0) || l.rDotV[i] != T(0) || l.reflection[3 * i] != T(0)))
       {
         Fail("an invalid point has a non-zero output", i);
       }
@@ -163,16 +177,17 @@ void Run(FuzzInput& in)
   {
     Fail("the returned count differs from the mask", flagged);
   }
-  // The same field evaluated as two ranges split at a decoded point.
+  // The same field evaluated as two ranges split at a decoded point, into
+  // misaligned outputs (the other code path for float).
   const std::size_t split = in.Below(n + 1);
-  Outputs<T> halves(n, lights, scene);
+  Outputs<T> halves(n, lights, scene, /*aligned=*/false);
   const std::size_t a =
     li::ReflectionVectors<T, T, T, T>(normals.data(), points.data(), 0, split, halves.scene);
   const std::size_t b =
     li::ReflectionVectors<T, T, T, T>(normals.data(), points.data(), split, n, halves.scene);
   if (a + b != invalid || !(halves == whole))
   {
-    Fail("a split into two ranges changed the result", split);
+    Fail("a split into two ranges or misaligned outputs changed the result", split);
   }
 }
 } // namespace
