@@ -127,6 +127,11 @@ bool HasAvx512()
   return has;
 }
 
+inline bool Aligned64(const void* p)
+{
+  return (reinterpret_cast<std::uintptr_t>(p) & 63) == 0;
+}
+
 /// Element k of the 48 floats x[0..15] y[0..15] z[0..15] taken at index
 /// idx (k < 16: x, k < 32: y, else z).
 __attribute__((target("avx512f"))) inline __m512 Gather48(__m512 x, __m512 y, __m512 z, __m512i idx)
@@ -137,8 +142,22 @@ __attribute__((target("avx512f"))) inline __m512 Gather48(__m512 x, __m512 y, __
   return _mm512_mask_blend_ps(fromZ, xy, zz);
 }
 
-/// Interleave's blocks of 16 points (three 64-byte streaming stores) from j
-/// while they fit in m; a + 3j must be 64-byte aligned. Advances j.
+/// a[0..47] = x0 y0 z0 x1 y1 z1 ... x15 y15 z15: three 64-byte streaming
+/// stores; a must be 64-byte aligned.
+__attribute__((target("avx512f"))) inline void StreamXyz16(float* a, __m512 x, __m512 y, __m512 z)
+{
+  // Source index of each output float: x0 y0 z0 x1 y1 z1 ...
+  const __m512i i0 = _mm512_setr_epi32(0, 16, 32, 1, 17, 33, 2, 18, 34, 3, 19, 35, 4, 20, 36, 5);
+  const __m512i i1 = _mm512_setr_epi32(21, 37, 6, 22, 38, 7, 23, 39, 8, 24, 40, 9, 25, 41, 10, 26);
+  const __m512i i2 =
+    _mm512_setr_epi32(42, 11, 27, 43, 12, 28, 44, 13, 29, 45, 14, 30, 46, 15, 31, 47);
+  _mm512_stream_ps(a, Gather48(x, y, z, i0));
+  _mm512_stream_ps(a + 16, Gather48(x, y, z, i1));
+  _mm512_stream_ps(a + 32, Gather48(x, y, z, i2));
+}
+
+/// Interleave's blocks of 16 points from j while they fit in m; a + 3j must
+/// be 64-byte aligned. Advances j.
 __attribute__((target("avx512f"))) void Interleave16(const float* x,
   const float* y,
   const float* z,
@@ -146,19 +165,9 @@ __attribute__((target("avx512f"))) void Interleave16(const float* x,
   float* a,
   std::size_t& j)
 {
-  // Source index of each output float: x0 y0 z0 x1 y1 z1 ...
-  const __m512i i0 = _mm512_setr_epi32(0, 16, 32, 1, 17, 33, 2, 18, 34, 3, 19, 35, 4, 20, 36, 5);
-  const __m512i i1 = _mm512_setr_epi32(21, 37, 6, 22, 38, 7, 23, 39, 8, 24, 40, 9, 25, 41, 10, 26);
-  const __m512i i2 =
-    _mm512_setr_epi32(42, 11, 27, 43, 12, 28, 44, 13, 29, 45, 14, 30, 46, 15, 31, 47);
   for (; j + 16 <= m; j += 16)
   {
-    const __m512 vx = _mm512_loadu_ps(x + j);
-    const __m512 vy = _mm512_loadu_ps(y + j);
-    const __m512 vz = _mm512_loadu_ps(z + j);
-    _mm512_stream_ps(a + 3 * j, Gather48(vx, vy, vz, i0));
-    _mm512_stream_ps(a + 3 * j + 16, Gather48(vx, vy, vz, i1));
-    _mm512_stream_ps(a + 3 * j + 32, Gather48(vx, vy, vz, i2));
+    StreamXyz16(a + 3 * j, _mm512_loadu_ps(x + j), _mm512_loadu_ps(y + j), _mm512_loadu_ps(z + j));
   }
 }
 
@@ -225,7 +234,7 @@ inline void Interleave(const T* x, const T* y, const T* z, std::size_t m, OutT* 
       if (HasAvx512())
       {
         // 16-byte blocks until a + 3j is 64-byte aligned, then whole lines.
-        for (; j + 4 <= m && (reinterpret_cast<std::uintptr_t>(a + 3 * j) & 63) != 0; j += 4)
+        for (; j + 4 <= m && !Aligned64(a + 3 * j); j += 4)
         {
           Interleave4(x, y, z, j, a);
         }
@@ -271,7 +280,7 @@ inline void Copy(const T* x, std::size_t m, OutT* a)
 #if defined(LI_AVX512_STORES)
       if (HasAvx512())
       {
-        for (; j + 4 <= m && (reinterpret_cast<std::uintptr_t>(a + j) & 63) != 0; j += 4)
+        for (; j + 4 <= m && !Aligned64(a + j); j += 4)
         {
           _mm_stream_ps(a + j, _mm_loadu_ps(x + j));
         }
@@ -373,11 +382,6 @@ inline void PositionalLight(const ReflectionLight<T, OutT>& light,
 }
 
 #if defined(LI_AVX512_STORES)
-inline bool Aligned64(const void* p)
-{
-  return (reinterpret_cast<std::uintptr_t>(p) & 63) == 0;
-}
-
 /**
  * LightTile for float outputs in AVX-512F, 16 points per block, every output
  * streamed from registers (no scratch round trip, so the arithmetic overlaps
@@ -402,11 +406,6 @@ __attribute__((target("avx512f"))) bool LightTile16(const ReflectionLight<float,
   {
     return false;
   }
-  // Source index of each output float of Reflection: x0 y0 z0 x1 y1 z1 ...
-  const __m512i i0 = _mm512_setr_epi32(0, 16, 32, 1, 17, 33, 2, 18, 34, 3, 19, 35, 4, 20, 36, 5);
-  const __m512i i1 = _mm512_setr_epi32(21, 37, 6, 22, 38, 7, 23, 39, 8, 24, 40, 9, 25, 41, 10, 26);
-  const __m512i i2 =
-    _mm512_setr_epi32(42, 11, 27, 43, 12, 28, 44, 13, 29, 45, 14, 30, 46, 15, 31, 47);
   const __m512 zero = _mm512_setzero_ps();
   const __m512 two = _mm512_set1_ps(2.0f);
   const __m512 one = _mm512_set1_ps(1.0f);
@@ -419,7 +418,8 @@ __attribute__((target("avx512f"))) bool LightTile16(const ReflectionLight<float,
   for (std::size_t j = 0; j < m; j += 16)
   {
     const __m512 ok = _mm512_load_ps(t.ok + j);
-    __m512 lx, ly, lz;
+    __m512 lx = zero, ly = zero, lz = zero;
+    bool exact = false; // a vector out of SafeRange: the block goes through PositionalLight
     if (light.distant)
     {
       lx = _mm512_mul_ps(qx, ok);
@@ -436,26 +436,7 @@ __attribute__((target("avx512f"))) bool LightTile16(const ReflectionLight<float,
       const __mmask16 inRange =
         _mm512_cmp_ps_mask(length2, lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(length2, hi, _CMP_LT_OQ);
       const __mmask16 valid = _mm512_cmp_ps_mask(ok, zero, _CMP_NEQ_OQ);
-      if ((valid & ~inRange) != 0)
-      {
-        PositionalLight<WV>(light, t, o, j, j + 16);
-        if (r)
-        {
-          std::size_t k = j;
-          Interleave16(o.rx, o.ry, o.rz, j + 16, r, k);
-        }
-        if (nDotL)
-        {
-          std::size_t k = j;
-          Copy16(o.nDotL, j + 16, nDotL, k);
-        }
-        if (rDotV)
-        {
-          std::size_t k = j;
-          Copy16(o.rDotV, j + 16, rDotV, k);
-        }
-        continue;
-      }
+      exact = (valid & ~inRange) != 0;
       // maskz with all lanes set is _mm512_sqrt_ps; GCC 12 warns (-Wmaybe-uninitialized)
       // about the undefined vector inside _mm512_sqrt_ps.
       const __m512 inv = _mm512_div_ps(one, _mm512_maskz_sqrt_ps(__mmask16(0xFFFF), length2));
@@ -464,20 +445,40 @@ __attribute__((target("avx512f"))) bool LightTile16(const ReflectionLight<float,
       ly = _mm512_maskz_mov_ps(good, _mm512_mul_ps(dy, inv));
       lz = _mm512_maskz_mov_ps(good, _mm512_mul_ps(dz, inv));
     }
-    const __m512 nx = _mm512_load_ps(t.nx + j);
-    const __m512 ny = _mm512_load_ps(t.ny + j);
-    const __m512 nz = _mm512_load_ps(t.nz + j);
-    const __m512 d = _mm512_add_ps(
-      _mm512_add_ps(_mm512_mul_ps(lx, nx), _mm512_mul_ps(ly, ny)), _mm512_mul_ps(lz, nz));
-    const __m512 s = _mm512_mul_ps(two, d); // Reflect: r = 2(l.n)n - l
-    const __m512 rx = _mm512_sub_ps(_mm512_mul_ps(s, nx), lx);
-    const __m512 ry = _mm512_sub_ps(_mm512_mul_ps(s, ny), ly);
-    const __m512 rz = _mm512_sub_ps(_mm512_mul_ps(s, nz), lz);
+    __m512 rx, ry, rz, d, rv = zero;
+    if (exact)
+    {
+      PositionalLight<WV>(light, t, o, j, j + 16);
+      rx = _mm512_load_ps(o.rx + j);
+      ry = _mm512_load_ps(o.ry + j);
+      rz = _mm512_load_ps(o.rz + j);
+      d = _mm512_load_ps(o.nDotL + j);
+      if (rDotV)
+      {
+        rv = _mm512_load_ps(o.rDotV + j);
+      }
+    }
+    else
+    {
+      const __m512 nx = _mm512_load_ps(t.nx + j);
+      const __m512 ny = _mm512_load_ps(t.ny + j);
+      const __m512 nz = _mm512_load_ps(t.nz + j);
+      d = _mm512_add_ps(
+        _mm512_add_ps(_mm512_mul_ps(lx, nx), _mm512_mul_ps(ly, ny)), _mm512_mul_ps(lz, nz));
+      const __m512 s = _mm512_mul_ps(two, d); // Reflect: r = 2(l.n)n - l
+      rx = _mm512_sub_ps(_mm512_mul_ps(s, nx), lx);
+      ry = _mm512_sub_ps(_mm512_mul_ps(s, ny), ly);
+      rz = _mm512_sub_ps(_mm512_mul_ps(s, nz), lz);
+      if (rDotV)
+      {
+        rv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(rx, _mm512_load_ps(t.vx + j)),
+                             _mm512_mul_ps(ry, _mm512_load_ps(t.vy + j))),
+          _mm512_mul_ps(rz, _mm512_load_ps(t.vz + j)));
+      }
+    }
     if (r)
     {
-      _mm512_stream_ps(r + 3 * j, Gather48(rx, ry, rz, i0));
-      _mm512_stream_ps(r + 3 * j + 16, Gather48(rx, ry, rz, i1));
-      _mm512_stream_ps(r + 3 * j + 32, Gather48(rx, ry, rz, i2));
+      StreamXyz16(r + 3 * j, rx, ry, rz);
     }
     if (nDotL)
     {
@@ -485,9 +486,6 @@ __attribute__((target("avx512f"))) bool LightTile16(const ReflectionLight<float,
     }
     if (rDotV)
     {
-      const __m512 rv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(rx, _mm512_load_ps(t.vx + j)),
-                                        _mm512_mul_ps(ry, _mm512_load_ps(t.vy + j))),
-        _mm512_mul_ps(rz, _mm512_load_ps(t.vz + j)));
       _mm512_stream_ps(rDotV + j, rv);
     }
   }
