@@ -128,6 +128,19 @@ vtkSmartPointer<vtkDataArray> ArrayRecycler::Take(int dataType,
       return a;
     }
   }
+  vtkSmartPointer<vtkDataArray> a = NewArray(dataType, name, components, tuples);
+  if (a)
+  {
+    this->Entries.push_back({ a, this->Execution });
+  }
+  return a;
+}
+
+vtkSmartPointer<vtkDataArray> ArrayRecycler::NewArray(int dataType,
+  const char* name,
+  int components,
+  vtkIdType tuples)
+{
   vtkSmartPointer<vtkDataArray> a;
   switch (dataType)
   {
@@ -146,7 +159,6 @@ vtkSmartPointer<vtkDataArray> ArrayRecycler::Take(int dataType,
     return nullptr; // out of memory (VTK has reported it)
   }
   a->SetName(name);
-  this->Entries.push_back({ a, this->Execution });
   return a;
 }
 

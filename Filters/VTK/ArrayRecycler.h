@@ -49,11 +49,20 @@ public:
    * An array of `dataType` (VTK_FLOAT, VTK_DOUBLE or VTK_UNSIGNED_CHAR) with
    * `components` components and `tuples` tuples, named `name`: a free array of
    * the same type and shape from an earlier execution (renamed, marked
-   * modified), else a new one, 64-byte aligned (2 MiB aligned with
-   * transparent huge pages from 2 MiB up, on Linux). Null when the memory
-   * cannot be allocated.
+   * modified), else a new one from NewArray (null when the memory cannot be
+   * allocated).
    */
   vtkSmartPointer<vtkDataArray> Take(int dataType,
+    const char* name,
+    int components,
+    vtkIdType tuples);
+
+  /**
+   * A new array as Take hands out, not kept for reuse: 64-byte aligned (2 MiB
+   * aligned with transparent huge pages from 2 MiB up, on Linux). Null when
+   * the memory cannot be allocated.
+   */
+  static vtkSmartPointer<vtkDataArray> NewArray(int dataType,
     const char* name,
     int components,
     vtkIdType tuples);

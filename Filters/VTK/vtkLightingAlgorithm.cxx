@@ -82,9 +82,9 @@ vtkSmartPointer<vtkDataArray> vtkLightingAlgorithm::NewOutputArray(int dataType,
   int components,
   vtkIdType tuples)
 {
-  li::vtk::detail::ArrayRecycler fresh; // with reuse off: hands out a new array and forgets it
-  vtkSmartPointer<vtkDataArray> a =
-    (this->ReuseOutputArrays ? *this->Recycler : fresh).Take(dataType, name, components, tuples);
+  vtkSmartPointer<vtkDataArray> a = this->ReuseOutputArrays
+    ? this->Recycler->Take(dataType, name, components, tuples)
+    : li::vtk::detail::ArrayRecycler::NewArray(dataType, name, components, tuples);
   if (!a)
   {
     vtkErrorMacro("Cannot allocate the output array \"" << name << "\" (" << tuples << " tuples of "
