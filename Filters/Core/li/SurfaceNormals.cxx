@@ -137,6 +137,34 @@ using glm::dvec3;
 #define LI_NO_INLINE
 #endif
 
+/// add(i_k, w_k) for the corners k the calling thread owns (o_k), in corner
+/// order: the accumulation step shared by every face path.
+template<typename Add, typename I, typename W0, typename W1, typename W2>
+LI_FORCE_INLINE void AddOwnedCorners(const Add& add,
+  bool o0,
+  bool o1,
+  bool o2,
+  I i0,
+  I i1,
+  I i2,
+  const W0& w0,
+  const W1& w1,
+  const W2& w2)
+{
+  if (o0)
+  {
+    add(i0, w0);
+  }
+  if (o1)
+  {
+    add(i1, w1);
+  }
+  if (o2)
+  {
+    add(i2, w2);
+  }
+}
+
 /// Squared sine below which a face counts as collinear (as li::PlaneNormal).
 constexpr double kCollinearSine2 = kCollinearSine * kCollinearSine;
 
@@ -715,18 +743,16 @@ struct FaceKernel
       // 1 / (L1 L2) = L0 / (L0 L1 L2).
       const __m128 inv = _mm_div_ss(_mm_set_ss(1.0f), _mm_mul_ss(_mm_mul_ss(L, L1), L2));
       const __m128 u = _mm_mul_ps(c, _mm_shuffle_ps(inv, inv, 0));
-      if (o0)
-      {
-        add(i0, _mm_mul_ps(u, _mm_shuffle_ps(L, L, 0)));
-      }
-      if (o1)
-      {
-        add(i1, _mm_mul_ps(u, L1));
-      }
-      if (o2)
-      {
-        add(i2, _mm_mul_ps(u, L2));
-      }
+      AddOwnedCorners(add,
+        o0,
+        o1,
+        o2,
+        i0,
+        i1,
+        i2,
+        _mm_mul_ps(u, _mm_shuffle_ps(L, L, 0)),
+        _mm_mul_ps(u, L1),
+        _mm_mul_ps(u, L2));
     }
     else
     {
@@ -740,18 +766,7 @@ struct FaceKernel
         const __m128 r = _mm_div_ss(_mm_set_ss(1.0f), _mm_sqrt_ss(c2));
         w = _mm_mul_ps(c, _mm_shuffle_ps(r, r, 0));
       }
-      if (o0)
-      {
-        add(i0, w);
-      }
-      if (o1)
-      {
-        add(i1, w);
-      }
-      if (o2)
-      {
-        add(i2, w);
-      }
+      AddOwnedCorners(add, o0, o1, o2, i0, i1, i2, w, w, w);
     }
     return true;
 #else
@@ -794,34 +809,12 @@ struct FaceKernel
     if constexpr (W == NormalWeighting::Max)
     {
       const glm::vec3 u = c * (1.0f / (L0 * L1 * L2));
-      if (o0)
-      {
-        add(i0, u * L0);
-      }
-      if (o1)
-      {
-        add(i1, u * L1);
-      }
-      if (o2)
-      {
-        add(i2, u * L2);
-      }
+      AddOwnedCorners(add, o0, o1, o2, i0, i1, i2, u * L0, u * L1, u * L2);
     }
     else
     {
       const glm::vec3 w = W == NormalWeighting::Area ? 0.5f * c : c * (1.0f / std::sqrt(c2));
-      if (o0)
-      {
-        add(i0, w);
-      }
-      if (o1)
-      {
-        add(i1, w);
-      }
-      if (o2)
-      {
-        add(i2, w);
-      }
+      AddOwnedCorners(add, o0, o1, o2, i0, i1, i2, w, w, w);
     }
     return true;
 #endif
@@ -846,18 +839,7 @@ struct FaceKernel
     }
     dvec3 w[3];
     TriangleCorners<W>(t, this->weightScale, w);
-    if (o0)
-    {
-      add(i0, w[0]);
-    }
-    if (o1)
-    {
-      add(i1, w[1]);
-    }
-    if (o2)
-    {
-      add(i2, w[2]);
-    }
+    AddOwnedCorners(add, o0, o1, o2, i0, i1, i2, w[0], w[1], w[2]);
     return true;
   }
 
@@ -1090,18 +1072,7 @@ LI_FORCE_INLINE void FourFaces(const FaceKernel<P, W>& k,
       const bool o1 = owned(id[1]);
       const bool o2 = owned(id[2]);
       allOwned = o0 && o1 && o2;
-      if (o0)
-      {
-        add(id[0], w[0][j]);
-      }
-      if (o1)
-      {
-        add(id[1], w[1][j]);
-      }
-      if (o2)
-      {
-        add(id[2], w[2][j]);
-      }
+      AddOwnedCorners(add, o0, o1, o2, id[0], id[1], id[2], w[0][j], w[1][j], w[2][j]);
     }
     else if (!k.Face(f + j, owned, add, &allOwned))
     {
