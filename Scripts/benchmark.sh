@@ -43,5 +43,8 @@ xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMap
   --out "$here/Testing/Benchmarks/PhongMapper"
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotPhongMapper.py" "$here/Testing/Benchmarks/PhongMapper.csv" \
   "$here/Testing/Benchmarks/PhongMapper.png"
+# What llvmpipe compiled for the 16-light frame (instructions, gathers, divisions).
+bash "$here/Scripts/llvmpipe-jit.sh" "$build" >"$here/Testing/Benchmarks/PhongMapperJit.md" ||
+  echo "(Scripts/llvmpipe-jit.sh needs Linux, x86-64, llvmpipe and objdump)" >"$here/Testing/Benchmarks/PhongMapperJit.md"
 /usr/bin/python3 "$here/Testing/Benchmarks/Report.py" "$here/Testing/Benchmarks" "bash Scripts/benchmark.sh"
 echo "benchmark: Testing/Benchmarks/REPORT.md (and {SurfaceNormals,ReflectionVectors,PhongMapper}.md)"

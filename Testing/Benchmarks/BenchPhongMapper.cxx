@@ -6,6 +6,11 @@
 // and error against the CPU twin, at several tessellations. Not a test: run
 // it under xvfb-run on an otherwise idle machine (llvmpipe renders on the
 // CPU). Writes PREFIX.md and PREFIX.csv when --out is given.
+//
+// --dump-jit DIR MAPPER (MAPPER: specialized, all-features or vtk) renders the
+// 16-light frame with one mapper and writes the process's anonymous executable
+// mappings, the code llvmpipe compiled, to DIR/<address>.bin for
+// Scripts/llvmpipe-jit.sh to disassemble (Linux only).
 #include "PhongAccuracy.h"
 #include "RenderCapture.h"
 
@@ -24,6 +29,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -180,6 +186,33 @@ std::vector<double> MedianFrameMs(vtkPolyData* mesh, int lightCount, int frames)
   return medians;
 }
 
+/// Writes every anonymous executable mapping of this process (the code
+/// llvmpipe's LLVM JIT compiled) to dir/<start address>.bin; the count written.
+int DumpJitCode(const std::string& dir)
+{
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  int written = 0;
+  while (std::getline(maps, line))
+  {
+    std::istringstream fields(line);
+    std::string range, perms, offset, device, inode, path;
+    fields >> range >> perms >> offset >> device >> inode;
+    std::getline(fields, path);
+    if (perms.size() < 3 || perms[2] != 'x' || path.find_first_not_of(' ') != std::string::npos)
+    {
+      continue; // not executable, or a file (a library) rather than JIT memory
+    }
+    const std::size_t dash = range.find('-');
+    const std::uintptr_t begin = std::stoull(range.substr(0, dash), nullptr, 16);
+    const std::uintptr_t end = std::stoull(range.substr(dash + 1), nullptr, 16);
+    std::ofstream bin(dir + "/" + range.substr(0, dash) + ".bin", std::ios::binary);
+    bin.write(reinterpret_cast<const char*>(begin), static_cast<std::streamsize>(end - begin));
+    written += bin.good() ? 1 : 0;
+  }
+  return written;
+}
+
 /// The 1-minute load average (/proc/loadavg), or -1.
 double LoadAverage()
 {
@@ -218,6 +251,22 @@ int main(int argc, char* argv[])
     {
       theta = std::max(8, std::atoi(argv[++i]));
     }
+    else if (arg == "--dump-jit" && i + 2 < argc)
+    {
+      const std::string dir = argv[++i];
+      const std::string which = argv[++i];
+      const Mapper kind = which == "vtk" ? Mapper::Vtk
+        : which == "all-features"        ? Mapper::PhongAllFeatures
+                                         : Mapper::Phong;
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetThetaResolution(256);
+      sphere->SetPhiResolution(128);
+      sphere->Update();
+      Rig rig(sphere->GetOutput(), kind, 16); // renders twice: every shader is compiled
+      const int n = DumpJitCode(dir);
+      std::cerr << "wrote " << n << " code mappings of " << Name(kind) << " to " << dir << "\n";
+      return n > 0 ? 0 : 1;
+    }
     else if (arg == "--quick")
     {
       quick = true;
@@ -234,7 +283,7 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--quick] "
-                   "[--dump-shader]\n";
+                   "[--dump-shader] [--dump-jit DIR specialized|all-features|vtk]\n";
       return 2;
     }
   }

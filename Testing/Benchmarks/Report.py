@@ -111,6 +111,18 @@ if spec16 and all16:
 lines.append("")
 lines.append("The 1-light comparison allows 2% for timing noise (interleaved frames, median).")
 lines.append("")
+if os.path.exists(path("PhongMapperJit.md")):
+    lines.append("What llvmpipe runs for the 16-light frame (`bash Scripts/llvmpipe-jit.sh`, the largest compiled "
+                 "function of each mapper, its fragment shader):")
+    lines.append("")
+    lines.append(read("PhongMapperJit.md").strip())
+    lines.append("")
+    lines.append("llvmpipe executes both sides of every branch under a lane mask, so the all-features shader pays "
+                 "for the position, attenuation and cone code of every light: that is what specialization removes, "
+                 "and the shading-cost column of the mapper table below is its ratio. The frame ratio also carries "
+                 "the cost both shaders share: rasterizing the 1M one-pixel triangles (the lighting-off frame), "
+                 "and loading every uniform component with an emulated 8-lane gather, constant index or not.")
+    lines.append("")
 
 # --- peers ----------------------------------------------------------------
 lines += ["## Peers", ""]

@@ -72,7 +72,9 @@ vec3 Saturate(vec3 c)
 //LI::Section SafeNormalize
 // Unit vector along v, or (0, 0, 0) for a zero vector (a zero interpolated
 // normal, a light at the surface point): never NaN. The largest component is
-// scaled to 1 first, so tiny vectors do not underflow.
+// scaled to 1 first, so tiny vectors do not underflow. The scaling multiplies
+// by one reciprocal: llvmpipe emits a full-precision division for each '/', and
+// the result is renormalized anyway.
 vec3 SafeNormalize(vec3 v)
 {
   float m = max(abs(v.x), max(abs(v.y), abs(v.z)));
@@ -80,6 +82,6 @@ vec3 SafeNormalize(vec3 v)
   {
     return vec3(0.0);
   }
-  vec3 s = v / m;
+  vec3 s = v * (1.0 / m);
   return s * inversesqrt(dot(s, s));
 }
