@@ -199,9 +199,10 @@ int DumpJitCode(const std::string& dir)
     std::string range, perms, offset, device, inode, path;
     fields >> range >> perms >> offset >> device >> inode;
     std::getline(fields, path);
-    if (perms.size() < 3 || perms[2] != 'x' || path.find_first_not_of(' ') != std::string::npos)
+    if (perms.size() < 3 || perms[0] != 'r' || perms[2] != 'x' ||
+      path.find_first_not_of(' ') != std::string::npos)
     {
-      continue; // not executable, or a file (a library) rather than JIT memory
+      continue; // not readable code, or a file (a library) rather than JIT memory
     }
     const std::size_t dash = range.find('-');
     const std::uintptr_t begin = std::stoull(range.substr(0, dash), nullptr, 16);
@@ -251,7 +252,9 @@ int main(int argc, char* argv[])
     {
       theta = std::max(8, std::atoi(argv[++i]));
     }
-    else if (arg == "--dump-jit" && i + 2 < argc)
+    else if (arg == "--dump-jit" && i + 2 < argc &&
+      (std::string(argv[i + 2]) == "specialized" || std::string(argv[i + 2]) == "all-features" ||
+        std::string(argv[i + 2]) == "vtk"))
     {
       const std::string dir = argv[++i];
       const std::string which = argv[++i];
