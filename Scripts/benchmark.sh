@@ -47,4 +47,4 @@ xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMap
 bash "$here/Scripts/llvmpipe-jit.sh" "$build" >"$here/Testing/Benchmarks/PhongMapperJit.md" ||
   echo "(Scripts/llvmpipe-jit.sh needs Linux, x86-64, llvmpipe and objdump)" >"$here/Testing/Benchmarks/PhongMapperJit.md"
 /usr/bin/python3 "$here/Testing/Benchmarks/Report.py" "$here/Testing/Benchmarks" "bash Scripts/benchmark.sh"
-echo "benchmark: Testing/Benchmarks/REPORT.md (and {SurfaceNormals,ReflectionVectors,PhongMapper}.md)"
+echo "benchmark: Testing/Benchmarks/REPORT.md (and {SurfaceNormals,ReflectionVectors,PhongMapper,PhongMapperJit}.md)"

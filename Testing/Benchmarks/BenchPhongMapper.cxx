@@ -186,6 +186,23 @@ std::vector<double> MedianFrameMs(vtkPolyData* mesh, int lightCount, int frames)
   return medians;
 }
 
+/// The mapper --dump-jit names: specialized, all-features or vtk.
+bool MapperFromName(const std::string& name, Mapper& kind)
+{
+  for (const auto& [text, mapper] :
+    { std::pair<const char*, Mapper>{ "specialized", Mapper::Phong },
+      { "all-features", Mapper::PhongAllFeatures },
+      { "vtk", Mapper::Vtk } })
+  {
+    if (name == text)
+    {
+      kind = mapper;
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Writes every anonymous executable mapping of this process (the code
 /// llvmpipe's LLVM JIT compiled) to dir/<start address>.bin; the count written.
 int DumpJitCode(const std::string& dir)
@@ -252,15 +269,11 @@ int main(int argc, char* argv[])
     {
       theta = std::max(8, std::atoi(argv[++i]));
     }
-    else if (arg == "--dump-jit" && i + 2 < argc &&
-      (std::string(argv[i + 2]) == "specialized" || std::string(argv[i + 2]) == "all-features" ||
-        std::string(argv[i + 2]) == "vtk"))
+    else if (Mapper kind = Mapper::Phong;
+             arg == "--dump-jit" && i + 2 < argc && MapperFromName(argv[i + 2], kind))
     {
       const std::string dir = argv[++i];
-      const std::string which = argv[++i];
-      const Mapper kind = which == "vtk" ? Mapper::Vtk
-        : which == "all-features"        ? Mapper::PhongAllFeatures
-                                         : Mapper::Phong;
+      ++i; // the mapper's name
       vtkNew<vtkSphereSource> sphere;
       sphere->SetThetaResolution(256);
       sphere->SetPhiResolution(128);
