@@ -2,8 +2,10 @@
 # No VTK header may be included here (Testing/Core checks it).
 add_library(LocalIlluminationCore
   li/MeshTopology.cxx
+  li/Orientation.cxx
   li/PhongShading.cxx
   li/ReflectionVectors.cxx
+  li/SharpEdges.cxx
   li/SurfaceNormals.cxx)
 # The reflection pass's tile loops (sqrt, division, selects) vectorize only
 # without errno for sqrt and without the assumption that FP exceptions are

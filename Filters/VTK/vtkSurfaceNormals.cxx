@@ -7,7 +7,6 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -26,71 +25,57 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "li/MeshTopology.h"
+#include "li/Orientation.h"
+#include "li/Parallel.h"
+#include "li/SharpEdges.h"
 #include "li/SurfaceNormals.h"
 
 #include <algorithm>
 #include <cstdint>
-#include <memory>
+#include <cstring>
+#include <functional>
 #include <type_traits>
 #include <vector>
-
-vtkStandardNewMacro(vtkSurfaceNormals);
-
-vtkSurfaceNormals::vtkSurfaceNormals()
-  : Workspace(new li::NormalsWorkspace)
-{
-}
-vtkSurfaceNormals::~vtkSurfaceNormals() = default;
 
 namespace
 {
 static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "64-bit ids");
 
 /// A vtkCellArray as li::PolygonCells: a view of its 64-bit storage, or a
-/// converted copy of its 32-bit storage.
-struct CellArrayView
+/// converted copy of its 32-bit storage (in `offsets`, `connectivity`).
+li::PolygonCells ViewCells(vtkCellArray* array,
+  std::vector<std::int64_t>& offsets,
+  std::vector<std::int64_t>& connectivity)
 {
-  std::vector<std::int64_t> offsets;
-  std::vector<std::int64_t> connectivity;
-  li::PolygonCells cells;
-
-  explicit CellArrayView(vtkCellArray* array)
+  offsets.clear();
+  connectivity.clear();
+  if (!array || array->GetNumberOfCells() == 0)
   {
-    if (!array || array->GetNumberOfCells() == 0)
-    {
-      return;
-    }
-    if (array->IsStorage64Bit())
-    {
-      vtkTypeInt64Array* o = array->GetOffsetsArray64();
-      vtkTypeInt64Array* c = array->GetConnectivityArray64();
-      this->cells.offsets = { reinterpret_cast<const std::int64_t*>(o->GetPointer(0)),
-        static_cast<std::size_t>(o->GetNumberOfValues()) };
-      this->cells.connectivity = { reinterpret_cast<const std::int64_t*>(c->GetPointer(0)),
-        static_cast<std::size_t>(c->GetNumberOfValues()) };
-      return;
-    }
-    vtkTypeInt32Array* o = array->GetOffsetsArray32();
-    vtkTypeInt32Array* c = array->GetConnectivityArray32();
-    this->offsets.assign(o->GetPointer(0), o->GetPointer(0) + o->GetNumberOfValues());
-    this->connectivity.assign(c->GetPointer(0), c->GetPointer(0) + c->GetNumberOfValues());
-    this->cells = { this->offsets, this->connectivity };
+    return {};
   }
-};
+  if (array->IsStorage64Bit())
+  {
+    vtkTypeInt64Array* o = array->GetOffsetsArray64();
+    vtkTypeInt64Array* c = array->GetConnectivityArray64();
+    return { { reinterpret_cast<const std::int64_t*>(o->GetPointer(0)),
+               static_cast<std::size_t>(o->GetNumberOfValues()) },
+      { reinterpret_cast<const std::int64_t*>(c->GetPointer(0)),
+        static_cast<std::size_t>(c->GetNumberOfValues()) } };
+  }
+  vtkTypeInt32Array* o = array->GetOffsetsArray32();
+  vtkTypeInt32Array* c = array->GetConnectivityArray32();
+  offsets.assign(o->GetPointer(0), o->GetPointer(0) + o->GetNumberOfValues());
+  connectivity.assign(c->GetPointer(0), c->GetPointer(0) + c->GetNumberOfValues());
+  return { offsets, connectivity };
+}
 
-/// A polygon vtkCellArray owning copies of the given arrays.
-vtkSmartPointer<vtkCellArray> MakeCellArray(li::Span<const std::int64_t> offsets,
-  li::Span<const std::int64_t> connectivity)
+/// A new 64-bit id array holding a copy of `values`.
+vtkSmartPointer<vtkTypeInt64Array> NewIdArray(li::Span<const std::int64_t> values)
 {
-  vtkNew<vtkTypeInt64Array> o;
-  o->SetNumberOfValues(static_cast<vtkIdType>(offsets.size()));
-  std::copy(offsets.begin(), offsets.end(), o->GetPointer(0));
-  vtkNew<vtkTypeInt64Array> c;
-  c->SetNumberOfValues(static_cast<vtkIdType>(connectivity.size()));
-  std::copy(connectivity.begin(), connectivity.end(), c->GetPointer(0));
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->SetData(o, c);
-  return cells;
+  auto array = vtkSmartPointer<vtkTypeInt64Array>::New();
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
 }
 
 template<typename T>
@@ -128,6 +113,15 @@ vtkSmartPointer<vtkUnsignedCharArray> NewMask(vtkIdType n)
   return mask;
 }
 
+/// valid -> mask of invalid, in place.
+void InvertMask(li::Span<std::uint8_t> mask)
+{
+  for (auto& v : mask)
+  {
+    v = v ? 0 : 1;
+  }
+}
+
 li::NormalWeighting Weighting(int mode)
 {
   switch (mode)
@@ -142,7 +136,491 @@ li::NormalWeighting Weighting(int mode)
       return li::NormalWeighting::Max;
   }
 }
+
+/// The input's points as float or double xyz: the input's own when they are
+/// contiguous float or double, else a double copy.
+vtkSmartPointer<vtkPoints> FloatOrDoublePoints(vtkPolyData* input)
+{
+  vtkSmartPointer<vtkPoints> points = input->GetPoints();
+  if (!points || vtkFloatArray::FastDownCast(points->GetData()) ||
+    vtkDoubleArray::FastDownCast(points->GetData()))
+  {
+    return points;
+  }
+  auto converted = vtkSmartPointer<vtkPoints>::New();
+  converted->SetDataTypeToDouble();
+  const vtkIdType n = points->GetNumberOfPoints();
+  converted->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    converted->SetPoint(i, points->GetPoint(i));
+  }
+  return converted;
+}
+
+/**
+ * The point data of the input for the split points: output point i gets
+ * input point originalPoint[i]'s tuple of every array. Arrays with a plain
+ * memory layout are gathered tuple by tuple with memcpy on `threads`
+ * threads; others go through vtkAbstractArray::InsertTuples. Attribute flags
+ * (active scalars, normals, ...) and the copy flags follow
+ * vtkDataSetAttributes::CopyAllocate.
+ */
+void GatherPointData(vtkPointData* in,
+  vtkPointData* out,
+  const std::vector<std::int64_t>& originalPoint,
+  unsigned threads)
+{
+  const auto n = static_cast<vtkIdType>(originalPoint.size());
+  out->CopyAllocate(in, n);
+  vtkSmartPointer<vtkIdList> from;
+  vtkSmartPointer<vtkIdList> to;
+  for (int a = 0; a < out->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* target = out->GetAbstractArray(a);
+    vtkAbstractArray* source =
+      target->GetName() ? in->GetAbstractArray(target->GetName()) : nullptr;
+    if (!source)
+    {
+      // An unnamed array cannot be matched: the generic copy for everything.
+      out->Initialize();
+      out->CopyAllocate(in, n);
+      vtkNew<vtkIdList> f;
+      vtkNew<vtkIdList> t;
+      f->SetNumberOfIds(n);
+      t->SetNumberOfIds(n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        f->SetId(i, static_cast<vtkIdType>(originalPoint[static_cast<std::size_t>(i)]));
+        t->SetId(i, i);
+      }
+      out->CopyData(in, f, t);
+      return;
+    }
+    target->SetNumberOfTuples(n);
+    auto* plainSource = vtkDataArray::SafeDownCast(source);
+    auto* plainTarget = vtkDataArray::SafeDownCast(target);
+    if (plainSource && plainTarget && plainSource->HasStandardMemoryLayout() &&
+      plainTarget->HasStandardMemoryLayout() &&
+      plainSource->GetDataType() == plainTarget->GetDataType() &&
+      plainSource->GetNumberOfComponents() == plainTarget->GetNumberOfComponents())
+    {
+      const std::size_t bytes = static_cast<std::size_t>(plainSource->GetNumberOfComponents()) *
+        static_cast<std::size_t>(plainSource->GetDataTypeSize());
+      const auto* src = static_cast<const unsigned char*>(plainSource->GetVoidPointer(0));
+      auto* dst = static_cast<unsigned char*>(plainTarget->GetVoidPointer(0));
+      li::ParallelRanges(originalPoint.size(),
+        li::ResolveThreads(threads, originalPoint.size()),
+        [&](unsigned, std::size_t begin, std::size_t end)
+        {
+          for (std::size_t i = begin; i < end; ++i)
+          {
+            std::memcpy(
+              dst + i * bytes, src + static_cast<std::size_t>(originalPoint[i]) * bytes, bytes);
+          }
+        });
+      continue;
+    }
+    if (!from)
+    {
+      from = vtkSmartPointer<vtkIdList>::New();
+      to = vtkSmartPointer<vtkIdList>::New();
+      from->SetNumberOfIds(n);
+      to->SetNumberOfIds(n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        from->SetId(i, static_cast<vtkIdType>(originalPoint[static_cast<std::size_t>(i)]));
+        to->SetId(i, i);
+      }
+    }
+    target->SetNumberOfTuples(0);
+    target->InsertTuples(to, from, source);
+  }
+}
+
+/**
+ * The cells of one block and what depends on them alone: the edge structure
+ * and the Consistency result. Kept between executions while the block's cell
+ * arrays are the same objects with the same modification times (and the
+ * number of points is the same); recomputed otherwise.
+ */
+struct BlockTopology
+{
+  // The key.
+  vtkSmartPointer<vtkCellArray> polys; ///< held, so that its identity stays unique
+  vtkSmartPointer<vtkCellArray> strips;
+  vtkMTimeType polysTime = 0;
+  vtkMTimeType stripsTime = 0;
+  vtkIdType numberOfPoints = -1;
+
+  // The polygons: the input's (viewed, or converted from 32-bit), then the
+  // triangles of its strips.
+  std::vector<std::int64_t> ownOffsets;
+  std::vector<std::int64_t> ownConnectivity;
+  li::PolygonCells cells;
+  std::vector<vtkIdType> stripOfTriangle; ///< output polygon - polygons -> input strip
+
+  bool hasTopology = false;
+  li::PolygonTopology topology;
+
+  // OrientConsistently's result, for NonManifoldTraversal == traversal.
+  int traversal = -1; ///< -1: not computed
+  std::vector<std::uint8_t> reversed;
+  std::vector<std::int64_t> component;
+  li::OrientationStatistics orientation;
+
+  bool Matches(vtkPolyData* input) const
+  {
+    const auto time = [](vtkCellArray* a) { return a ? a->GetMTime() : 0; };
+    return this->numberOfPoints == input->GetNumberOfPoints() && this->polys == input->GetPolys() &&
+      this->strips == input->GetStrips() && this->polysTime == time(input->GetPolys()) &&
+      this->stripsTime == time(input->GetStrips());
+  }
+
+  /// A new key: the input's cells, viewed; no topology, no orientation.
+  void Reset(vtkPolyData* input)
+  {
+    this->polys = input->GetPolys();
+    this->strips = input->GetStrips();
+    this->polysTime = this->polys ? this->polys->GetMTime() : 0;
+    this->stripsTime = this->strips ? this->strips->GetMTime() : 0;
+    this->numberOfPoints = input->GetNumberOfPoints();
+    this->hasTopology = false;
+    this->traversal = -1;
+    this->stripOfTriangle.clear();
+    this->cells = ViewCells(this->polys, this->ownOffsets, this->ownConnectivity);
+    const vtkIdType numStrips = input->GetNumberOfStrips();
+    if (numStrips == 0)
+    {
+      return;
+    }
+    if (this->ownOffsets.empty())
+    {
+      this->ownOffsets.assign(this->cells.offsets.begin(), this->cells.offsets.end());
+      this->ownConnectivity.assign(
+        this->cells.connectivity.begin(), this->cells.connectivity.end());
+    }
+    std::vector<std::int64_t> stripOffsets;
+    std::vector<std::int64_t> stripConnectivity;
+    const li::PolygonCells strips = ViewCells(this->strips, stripOffsets, stripConnectivity);
+    li::AppendStripTriangles(strips, this->ownOffsets, this->ownConnectivity);
+    for (vtkIdType s = 0; s < numStrips; ++s)
+    {
+      const std::int64_t n = strips.offsets[s + 1] - strips.offsets[s];
+      this->stripOfTriangle.insert(
+        this->stripOfTriangle.end(), static_cast<std::size_t>(std::max<std::int64_t>(n - 2, 0)), s);
+    }
+    this->cells = { this->ownOffsets, this->ownConnectivity };
+  }
+};
+
+/// The settings of one execution, read from the filter.
+struct Settings
+{
+  li::NormalWeighting weighting;
+  bool pointNormals;
+  bool cellNormals;
+  bool splitting;
+  double featureAngle;
+  bool consistency;
+  bool autoOrient;
+  bool flip;
+  bool nonManifoldTraversal;
+  bool reportInvalid;
+  unsigned threads; ///< resolved
+};
+
+/// What the stages of one block's execution produce.
+struct BlockResult
+{
+  vtkSmartPointer<vtkPoints> points;
+  vtkSmartPointer<vtkCellArray> polys;
+  vtkSmartPointer<vtkDataArray> cellNormals;
+  vtkSmartPointer<vtkDataArray> pointNormals;
+  vtkSmartPointer<vtkUnsignedCharArray> cellMask;
+  vtkSmartPointer<vtkUnsignedCharArray> pointMask;
+  std::vector<std::int64_t> originalPoint; ///< split point -> input point, empty if none
+  std::size_t reversedCells = 0;
+  li::NormalsStatistics faceStatistics;
+  li::NormalsStatistics pointStatistics;
+};
+
+/**
+ * The stages of one block: orientation, polygon normals, splitting, point
+ * normals. `progress(f)` reports and returns false when the user aborted.
+ */
+template<typename P, typename N>
+class BlockStages
+{
+public:
+  BlockStages(const Settings& settings,
+    BlockTopology& cache,
+    vtkPolyData* input,
+    vtkPoints* points,
+    li::NormalsWorkspace& workspace,
+    std::vector<std::int64_t>& scratch,
+    const std::function<bool(double)>& progress)
+    : S(settings)
+    , Cache(cache)
+    , Input(input)
+    , InputPoints(points)
+    , Workspace(workspace)
+    , Oriented(scratch)
+    , Progress(progress)
+  {
+    if (points)
+    {
+      this->Points = AsConst(Vectors<P>(points->GetData()));
+    }
+  }
+
+  /// Runs every stage; false when aborted.
+  bool Run(BlockResult& result)
+  {
+    const std::size_t numPolys = this->Cache.cells.Size();
+    this->FirstPoly = this->Input->GetNumberOfVerts() + this->Input->GetNumberOfLines();
+    result.points = this->InputPoints;
+    const bool wantSplit = this->S.splitting && this->S.pointNormals && numPolys > 0;
+    const bool wantOrientation = (this->S.consistency || this->S.autoOrient) && numPolys > 0;
+    if ((wantSplit || wantOrientation) && !this->Cache.hasTopology)
+    {
+      this->Cache.topology.Build(this->Points.size(), this->Cache.cells, this->S.threads);
+      this->Cache.hasTopology = true;
+    }
+    const li::PolygonCells oriented = this->Orient(wantOrientation, result);
+    if (!this->Progress(0.25))
+    {
+      return false;
+    }
+    li::Span<const li::Vec3<N>> faceNormals = this->PolygonNormals(oriented, wantSplit, result);
+    if (!this->Progress(0.45))
+    {
+      return false;
+    }
+    li::PolygonCells outCells = oriented;
+    li::Span<const li::Vec3<P>> finalPoints = this->Points;
+    li::SharpEdgeSplit split;
+    if (wantSplit)
+    {
+      split = li::SplitSharpEdges<N>(this->Cache.topology,
+        oriented.connectivity,
+        faceNormals,
+        this->S.featureAngle,
+        this->S.threads);
+      if (split.addedPoints > 0)
+      {
+        outCells.connectivity = split.connectivity;
+        finalPoints = this->GatherPoints(split.originalPoint, result);
+        result.originalPoint = std::move(split.originalPoint);
+      }
+    }
+    result.polys = this->OutputPolys(outCells);
+    if (!this->Progress(0.6))
+    {
+      return false;
+    }
+    this->PointNormals(finalPoints, outCells, result);
+    return true;
+  }
+
+private:
+  /// The cells oriented by Consistency / AutoOrientNormals / FlipNormals.
+  li::PolygonCells Orient(bool wantOrientation, BlockResult& result)
+  {
+    BlockTopology& c = this->Cache;
+    const std::size_t numPolys = c.cells.Size();
+    li::Span<const std::uint8_t> reversed;
+    std::vector<std::uint8_t> pieces; // AutoOrient's flags (they depend on the points)
+    if (wantOrientation)
+    {
+      // The traversal depends on the cells alone: kept in the cache.
+      const int traversal = this->S.nonManifoldTraversal ? 1 : 0;
+      if (c.traversal != traversal)
+      {
+        c.traversal = traversal;
+        c.reversed.assign(numPolys, 0);
+        c.component.clear();
+        c.orientation = {};
+        if (this->S.autoOrient ||
+          !li::IsConsistentlyOriented(c.topology, this->S.nonManifoldTraversal))
+        {
+          c.component.resize(numPolys);
+          c.orientation = li::OrientConsistently(
+            c.topology, this->S.nonManifoldTraversal, c.reversed, c.component);
+        }
+      }
+      else if (this->S.autoOrient && c.component.size() != numPolys)
+      {
+        c.component.resize(numPolys);
+        c.orientation =
+          li::OrientConsistently(c.topology, this->S.nonManifoldTraversal, c.reversed, c.component);
+      }
+      reversed = c.reversed;
+      if (this->S.autoOrient)
+      {
+        pieces = c.reversed;
+        li::OrientPieces<P>(this->Points, c.topology, c.component, c.orientation, pieces);
+        reversed = pieces;
+      }
+    }
+    std::vector<std::uint8_t> flipped;
+    if (this->S.flip && numPolys > 0)
+    {
+      flipped.assign(numPolys, 1);
+      for (std::size_t i = 0; i < reversed.size(); ++i)
+      {
+        flipped[i] = reversed[i] ^ 1;
+      }
+      reversed = flipped;
+    }
+    result.reversedCells =
+      static_cast<std::size_t>(std::count(reversed.begin(), reversed.end(), std::uint8_t(1)));
+    li::PolygonCells oriented = c.cells;
+    if (result.reversedCells > 0)
+    {
+      li::ReverseCells(c.cells, reversed, this->Oriented, this->S.threads);
+      oriented.connectivity = this->Oriented;
+    }
+    return oriented;
+  }
+
+  /// Unit polygon normals: the output's cell normals, or scratch for Splitting.
+  li::Span<const li::Vec3<N>> PolygonNormals(const li::PolygonCells& oriented,
+    bool wantSplit,
+    BlockResult& result)
+  {
+    const auto numPolys = static_cast<vtkIdType>(oriented.Size());
+    li::Span<li::Vec3<N>> normals;
+    if (this->S.cellNormals)
+    {
+      result.cellNormals = NewVectors<N>(this->FirstPoly + numPolys, "Normals");
+      li::Span<li::Vec3<N>> all = Vectors<N>(result.cellNormals);
+      std::fill(all.begin(), all.begin() + this->FirstPoly, li::Vec3<N>(N(0)));
+      normals = { all.data() + this->FirstPoly, static_cast<std::size_t>(numPolys) };
+    }
+    else if (wantSplit)
+    {
+      this->OwnFaceNormals.resize(static_cast<std::size_t>(numPolys));
+      normals = this->OwnFaceNormals;
+    }
+    else
+    {
+      return {};
+    }
+    li::Span<std::uint8_t> faceValid;
+    if (this->S.reportInvalid && this->S.cellNormals)
+    {
+      result.cellMask = NewMask(this->FirstPoly + numPolys);
+      std::fill(result.cellMask->GetPointer(0),
+        result.cellMask->GetPointer(0) + this->FirstPoly + numPolys,
+        0);
+      faceValid = { result.cellMask->GetPointer(0) + this->FirstPoly,
+        static_cast<std::size_t>(numPolys) };
+    }
+    result.faceStatistics =
+      li::FaceNormals<P, N>(this->Points, oriented, normals, this->S.threads, faceValid);
+    InvertMask(faceValid);
+    return AsConst(normals);
+  }
+
+  /// The coordinates of the split points.
+  li::Span<const li::Vec3<P>> GatherPoints(const std::vector<std::int64_t>& originalPoint,
+    BlockResult& result)
+  {
+    result.points = vtkSmartPointer<vtkPoints>::New();
+    result.points->SetDataType(this->InputPoints->GetDataType());
+    result.points->SetNumberOfPoints(static_cast<vtkIdType>(originalPoint.size()));
+    li::Span<li::Vec3<P>> gathered = Vectors<P>(result.points->GetData());
+    li::ParallelRanges(gathered.size(),
+      this->S.threads,
+      [&](unsigned, std::size_t begin, std::size_t end)
+      {
+        for (std::size_t i = begin; i < end; ++i)
+        {
+          gathered[i] = this->Points[static_cast<std::size_t>(originalPoint[i])];
+        }
+      });
+    return AsConst(gathered);
+  }
+
+  /// The output polygons: the input's cell array when nothing changed, else
+  /// new connectivity (sharing the input's 64-bit offsets when it can).
+  vtkSmartPointer<vtkCellArray> OutputPolys(const li::PolygonCells& outCells)
+  {
+    vtkCellArray* inputPolys = this->Input->GetPolys();
+    const bool sameCells = this->Input->GetNumberOfStrips() == 0 &&
+      outCells.connectivity.data() == this->Cache.cells.connectivity.data();
+    if (sameCells)
+    {
+      return inputPolys;
+    }
+    vtkSmartPointer<vtkDataArray> offsets;
+    if (this->Input->GetNumberOfStrips() == 0 && inputPolys->IsStorage64Bit())
+    {
+      offsets = inputPolys->GetOffsetsArray64();
+    }
+    else
+    {
+      offsets = NewIdArray(outCells.offsets);
+    }
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    polys->SetData(offsets, NewIdArray(outCells.connectivity));
+    return polys;
+  }
+
+  void PointNormals(li::Span<const li::Vec3<P>> points,
+    const li::PolygonCells& cells,
+    BlockResult& result)
+  {
+    if (!this->S.pointNormals)
+    {
+      return;
+    }
+    const auto n = static_cast<vtkIdType>(points.size());
+    result.pointNormals = NewVectors<N>(n, "Normals");
+    li::Span<std::uint8_t> pointValid;
+    if (this->S.reportInvalid)
+    {
+      result.pointMask = NewMask(n);
+      pointValid = { result.pointMask->GetPointer(0), static_cast<std::size_t>(n) };
+    }
+    li::NormalsOptions options;
+    options.weighting = this->S.weighting;
+    options.doubleAccumulation = true;
+    options.workspace = &this->Workspace;
+    options.threads = this->S.threads;
+    result.pointStatistics =
+      li::PointNormals<P, N>(points, cells, options, Vectors<N>(result.pointNormals), pointValid);
+    InvertMask(pointValid);
+  }
+
+  const Settings& S;
+  BlockTopology& Cache;
+  vtkPolyData* Input;
+  vtkPoints* InputPoints;
+  li::NormalsWorkspace& Workspace;
+  std::vector<std::int64_t>& Oriented;
+  const std::function<bool(double)>& Progress;
+  li::Span<const li::Vec3<P>> Points;
+  vtkIdType FirstPoly = 0;
+  std::vector<li::Vec3<N>> OwnFaceNormals;
+};
 } // namespace
+
+struct vtkSurfaceNormals::Internals
+{
+  li::NormalsWorkspace Workspace;
+  std::vector<BlockTopology> Blocks;
+  std::vector<std::int64_t> Oriented; ///< scratch: the oriented connectivity
+};
+
+vtkStandardNewMacro(vtkSurfaceNormals);
+
+vtkSurfaceNormals::vtkSurfaceNormals()
+  : Internal(new Internals)
+{
+}
+vtkSurfaceNormals::~vtkSurfaceNormals() = default;
 
 const char* vtkSurfaceNormals::GetWeightingModeAsString()
 {
@@ -155,47 +633,6 @@ int vtkSurfaceNormals::FillInputPortInformation(int, vtkInformation* info)
   // from RedistributeDataSet, say) gets an error saying what to do.
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
-  return 1;
-}
-
-int vtkSurfaceNormals::FillOutputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
-  return 1;
-}
-
-vtkTypeBool vtkSurfaceNormals::ProcessRequest(vtkInformation* request,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
-{
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
-  {
-    return this->RequestDataObject(request, inputVector, outputVector);
-  }
-  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
-}
-
-int vtkSurfaceNormals::RequestDataObject(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
-{
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkDataObject* output = vtkDataObject::GetData(outInfo);
-  if (vtkCompositeDataSet::SafeDownCast(input))
-  {
-    if (!output || !output->IsA(input->GetClassName()))
-    {
-      vtkSmartPointer<vtkDataObject> newOutput =
-        vtkSmartPointer<vtkDataObject>::Take(input->NewInstance());
-      outInfo->Set(vtkDataObject::DATA_OBJECT(), newOutput);
-    }
-    return 1;
-  }
-  if (!vtkPolyData::SafeDownCast(output))
-  {
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), vtkSmartPointer<vtkPolyData>::New());
-  }
   return 1;
 }
 
@@ -231,6 +668,7 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
   this->NumberOfPointsWithoutNormal = 0;
   this->NumberOfReversedCells = 0;
   this->NumberOfSplitPoints = 0;
+  this->NumberOfReusedTopologies = 0;
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0], 0);
   vtkDataObject* outputObject = vtkDataObject::GetData(outputVector, 0);
 
@@ -242,7 +680,8 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
       vtkErrorMacro("The output of a vtkPolyData input must be vtkPolyData.");
       return 0;
     }
-    const bool ok = this->Execute(input, output, 0.0, 1.0);
+    this->Internal->Blocks.resize(1);
+    const bool ok = this->Execute(input, output, 0, 0.0, 1.0);
     this->UpdateProgress(1.0);
     return ok ? 1 : 0;
   }
@@ -260,12 +699,13 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkSmartPointer<vtkCompositeDataIterator> it;
   it.TakeReference(input->NewIterator());
-  vtkIdType blocks = 0;
+  std::size_t blocks = 0;
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
     ++blocks;
   }
-  vtkIdType block = 0;
+  this->Internal->Blocks.resize(blocks);
+  std::size_t block = 0;
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++block)
   {
     vtkDataObject* leaf = it->GetCurrentDataObject();
@@ -282,9 +722,9 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
       continue;
     }
     vtkNew<vtkPolyData> result;
-    const double begin = static_cast<double>(block) / blocks;
-    const double end = static_cast<double>(block + 1) / blocks;
-    if (!this->Execute(polyData, result, begin, end))
+    const double begin = static_cast<double>(block) / static_cast<double>(blocks);
+    const double end = static_cast<double>(block + 1) / static_cast<double>(blocks);
+    if (!this->Execute(polyData, result, block, begin, end))
     {
       return 0;
     }
@@ -300,71 +740,40 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
 
 bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   vtkPolyData* output,
+  std::size_t block,
   double progressBegin,
   double progressEnd)
 {
-  const auto progress = [&](double f)
-  { this->UpdateProgress(progressBegin + f * (progressEnd - progressBegin)); };
-
   if (!this->ComputePointNormals && !this->ComputeCellNormals)
   {
     output->ShallowCopy(input);
     return true;
   }
+  const std::function<bool(double)> progress = [&](double f)
+  {
+    this->UpdateProgress(progressBegin + f * (progressEnd - progressBegin));
+    return !this->CheckAbort();
+  };
 
+  // --- Input: points as float or double, the polygons (cached with the topology)
   const vtkIdType numPoints = input->GetNumberOfPoints();
   const vtkIdType numVerts = input->GetNumberOfVerts();
   const vtkIdType numLines = input->GetNumberOfLines();
   const vtkIdType numPolys = input->GetNumberOfPolys();
   const vtkIdType numStrips = input->GetNumberOfStrips();
   const vtkIdType firstPoly = numVerts + numLines;
-
-  // --- Points, as float or double --------------------------------------
-  vtkSmartPointer<vtkPoints> points = input->GetPoints();
-  // The kernels read contiguous xyz: other types and layouts go through a
-  // double copy.
-  if (points && !vtkFloatArray::FastDownCast(points->GetData()) &&
-    !vtkDoubleArray::FastDownCast(points->GetData()))
+  vtkSmartPointer<vtkPoints> points = FloatOrDoublePoints(input);
+  BlockTopology& cache = this->Internal->Blocks[block];
+  if (cache.Matches(input))
   {
-    auto converted = vtkSmartPointer<vtkPoints>::New();
-    converted->SetDataTypeToDouble();
-    converted->SetNumberOfPoints(numPoints);
-    for (vtkIdType i = 0; i < numPoints; ++i)
-    {
-      converted->SetPoint(i, points->GetPoint(i));
-    }
-    points = converted;
+    ++this->NumberOfReusedTopologies;
   }
-  const bool doublePoints = points && points->GetDataType() == VTK_DOUBLE;
-  bool doubleNormals = this->OutputPrecision == DOUBLE_PRECISION;
-  if (this->OutputPrecision == DEFAULT_PRECISION)
+  else
   {
-    doubleNormals = doublePoints;
+    cache.Reset(input);
   }
-
-  // --- Polygons: the input's, plus the triangles of its strips ------------
-  const CellArrayView polyView(input->GetPolys());
-  std::vector<std::int64_t> ownOffsets;
-  std::vector<std::int64_t> ownConnectivity;
-  li::PolygonCells cells = polyView.cells;
-  std::vector<vtkIdType> stripOfTriangle; // output polygon - numPolys -> input strip
-  if (numStrips > 0)
-  {
-    ownOffsets.assign(polyView.cells.offsets.begin(), polyView.cells.offsets.end());
-    ownConnectivity.assign(polyView.cells.connectivity.begin(), polyView.cells.connectivity.end());
-    const CellArrayView stripView(input->GetStrips());
-    li::AppendStripTriangles(stripView.cells, ownOffsets, ownConnectivity);
-    for (vtkIdType s = 0; s < numStrips; ++s)
-    {
-      const std::int64_t n = stripView.cells.offsets[s + 1] - stripView.cells.offsets[s];
-      stripOfTriangle.insert(
-        stripOfTriangle.end(), static_cast<std::size_t>(std::max<std::int64_t>(n - 2, 0)), s);
-    }
-    cells = { ownOffsets, ownConnectivity };
-  }
-  const auto numOutPolys = static_cast<vtkIdType>(cells.Size());
+  const auto numOutPolys = static_cast<vtkIdType>(cache.cells.Size());
   const vtkIdType numOutCells = firstPoly + numOutPolys;
-
   if (numPoints == 0 && numOutCells == 0)
   {
     vtkWarningMacro("The input is empty (no points, no cells): the output is empty.");
@@ -376,225 +785,67 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
       << " lines): there is no surface to take normals of; every \"Normals\" tuple is (0, 0, 0).");
   }
 
-  li::NormalsOptions options;
-  options.weighting = Weighting(this->WeightingMode);
-  options.doubleAccumulation = true;
-  options.workspace = this->Workspace.get();
-  // Automatic: vtkSMPTools' count, but no thread for fewer than kFacesPerThread
-  // faces (starting one costs more than it saves; results never depend on it).
-  constexpr vtkIdType kFacesPerThread = 32768;
-  options.threads = this->NumberOfThreads > 0
-    ? static_cast<unsigned>(this->NumberOfThreads)
-    : static_cast<unsigned>(std::max<vtkIdType>(1,
-        std::min<vtkIdType>(
-          vtkSMPTools::GetEstimatedNumberOfThreads(), numOutPolys / kFacesPerThread)));
-
-  const bool wantSplit = this->Splitting && this->ComputePointNormals && numOutPolys > 0;
-  const bool wantOrientation = (this->Consistency || this->AutoOrientNormals) && numOutPolys > 0;
-  const bool wantFaceNormals = this->ComputeCellNormals || wantSplit;
-
-  vtkSmartPointer<vtkPoints> outPoints = points;
-  vtkSmartPointer<vtkCellArray> outPolys = input->GetPolys();
-  vtkSmartPointer<vtkDataArray> cellNormals;
-  vtkSmartPointer<vtkDataArray> pointNormals;
-  vtkSmartPointer<vtkUnsignedCharArray> cellMask;
-  vtkSmartPointer<vtkUnsignedCharArray> pointMask;
-  std::vector<std::int64_t> originalPoint; // split point -> input point, empty if none
-  li::NormalsStatistics faceStatistics;
-  li::NormalsStatistics pointStatistics;
-
-  // Returns false when aborted.
-  const auto compute = [&](auto pointTag, auto normalTag) -> bool
+  // --- Stages: orientation, polygon normals, splitting, point normals
+  Settings settings;
+  settings.weighting = Weighting(this->WeightingMode);
+  settings.pointNormals = this->ComputePointNormals;
+  settings.cellNormals = this->ComputeCellNormals;
+  settings.splitting = this->Splitting;
+  settings.featureAngle = this->FeatureAngle;
+  settings.consistency = this->Consistency;
+  settings.autoOrient = this->AutoOrientNormals;
+  settings.flip = this->FlipNormals;
+  settings.nonManifoldTraversal = this->NonManifoldTraversal;
+  settings.reportInvalid = this->ReportInvalid;
+  // One thread count for every stage (li::ResolveThreads: vtkSMPTools'
+  // budget, one thread per li::kItemsPerThread polygons).
+  settings.threads = li::ResolveThreads(static_cast<unsigned>(this->NumberOfThreads),
+    static_cast<std::size_t>(numOutPolys),
+    static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
+  const bool doublePoints = points && points->GetDataType() == VTK_DOUBLE;
+  const bool doubleNormals = this->OutputPrecision == DOUBLE_PRECISION ||
+    (this->OutputPrecision == DEFAULT_PRECISION && doublePoints);
+  BlockResult result;
+  const auto run = [&](auto pointTag, auto normalTag)
   {
     using P = decltype(pointTag);
     using N = decltype(normalTag);
-    const li::Span<const li::Vec3<P>> pointSpan =
-      points ? AsConst(Vectors<P>(points->GetData())) : li::Span<const li::Vec3<P>>();
-
-    // --- Orientation ----------------------------------------------------
-    std::unique_ptr<li::PolygonTopology> topology;
-    if (wantOrientation || wantSplit)
-    {
-      topology = std::make_unique<li::PolygonTopology>(pointSpan.size(), cells);
-    }
-    std::vector<std::uint8_t> reversed;
-    if (wantOrientation)
-    {
-      reversed.resize(cells.Size());
-      if (this->AutoOrientNormals)
-      {
-        li::AutoOrient<P>(pointSpan, *topology, this->NonManifoldTraversal, reversed);
-      }
-      else
-      {
-        li::OrientConsistently(*topology, this->NonManifoldTraversal, reversed);
-      }
-    }
-    if (this->FlipNormals && numOutPolys > 0)
-    {
-      reversed.resize(cells.Size(), 0);
-      for (auto& r : reversed)
-      {
-        r ^= 1;
-      }
-    }
-    const vtkIdType reversedCount = std::count(reversed.begin(), reversed.end(), std::uint8_t(1));
-    this->NumberOfReversedCells += reversedCount;
-    std::vector<std::int64_t> orientedConnectivity;
-    li::PolygonCells oriented = cells;
-    if (reversedCount > 0)
-    {
-      orientedConnectivity = li::ReverseCells(cells, reversed);
-      oriented.connectivity = orientedConnectivity;
-    }
-    progress(0.25);
-    if (this->CheckAbort())
-    {
-      return false;
-    }
-
-    // --- Polygon normals ------------------------------------------------
-    std::vector<li::Vec3<N>> faceNormalsOwn;
-    li::Span<li::Vec3<N>> faceNormals;
-    if (this->ComputeCellNormals)
-    {
-      cellNormals = NewVectors<N>(numOutCells, "Normals");
-      li::Span<li::Vec3<N>> all = Vectors<N>(cellNormals);
-      std::fill(all.begin(), all.begin() + firstPoly, li::Vec3<N>(N(0)));
-      faceNormals = { all.data() + firstPoly, static_cast<std::size_t>(numOutPolys) };
-    }
-    else if (wantFaceNormals)
-    {
-      faceNormalsOwn.resize(static_cast<std::size_t>(numOutPolys));
-      faceNormals = faceNormalsOwn;
-    }
-    if (wantFaceNormals)
-    {
-      li::Span<std::uint8_t> faceValid;
-      if (this->ReportInvalid && this->ComputeCellNormals)
-      {
-        cellMask = NewMask(numOutCells);
-        std::fill(cellMask->GetPointer(0), cellMask->GetPointer(0) + numOutCells, 0);
-        faceValid = { cellMask->GetPointer(0) + firstPoly, static_cast<std::size_t>(numOutPolys) };
-      }
-      faceStatistics =
-        li::FaceNormals<P, N>(pointSpan, oriented, faceNormals, options.threads, faceValid);
-      for (auto& v : faceValid)
-      {
-        v = v ? 0 : 1; // valid -> mask of invalid
-      }
-    }
-    progress(0.45);
-    if (this->CheckAbort())
-    {
-      return false;
-    }
-
-    // --- Splitting ------------------------------------------------------
-    li::PolygonCells finalCells = oriented;
-    li::SharpEdgeSplit split;
-    li::Span<const li::Vec3<P>> finalPoints = pointSpan;
-    if (wantSplit)
-    {
-      split = li::SplitSharpEdges<N>(*topology,
-        oriented.connectivity,
-        AsConst(faceNormals),
-        this->FeatureAngle,
-        options.threads);
-      if (split.originalPoint.size() > pointSpan.size())
-      {
-        finalCells.connectivity = split.connectivity;
-        outPoints = vtkSmartPointer<vtkPoints>::New();
-        outPoints->SetDataType(points->GetDataType());
-        outPoints->SetNumberOfPoints(static_cast<vtkIdType>(split.originalPoint.size()));
-        li::Span<li::Vec3<P>> gathered = Vectors<P>(outPoints->GetData());
-        for (std::size_t i = 0; i < gathered.size(); ++i)
-        {
-          gathered[i] = pointSpan[static_cast<std::size_t>(split.originalPoint[i])];
-        }
-        finalPoints = AsConst(gathered);
-        originalPoint = std::move(split.originalPoint);
-      }
-    }
-    if (finalCells.connectivity.data() != cells.connectivity.data() || numStrips > 0)
-    {
-      outPolys = MakeCellArray(finalCells.offsets, finalCells.connectivity);
-    }
-    progress(0.6);
-    if (this->CheckAbort())
-    {
-      return false;
-    }
-
-    // --- Point normals --------------------------------------------------
-    if (this->ComputePointNormals)
-    {
-      const auto n = static_cast<vtkIdType>(finalPoints.size());
-      pointNormals = NewVectors<N>(n, "Normals");
-      li::Span<std::uint8_t> pointValid;
-      if (this->ReportInvalid)
-      {
-        pointMask = NewMask(n);
-        pointValid = { pointMask->GetPointer(0), static_cast<std::size_t>(n) };
-      }
-      pointStatistics = li::PointNormals<P, N>(
-        finalPoints, finalCells, options, Vectors<N>(pointNormals), pointValid);
-      for (auto& v : pointValid)
-      {
-        v = v ? 0 : 1;
-      }
-    }
-    return true;
+    BlockStages<P, N> stages(settings,
+      cache,
+      input,
+      points,
+      this->Internal->Workspace,
+      this->Internal->Oriented,
+      progress);
+    return stages.Run(result);
   };
-
-  bool ok = true;
-  if (doublePoints)
-  {
-    ok = doubleNormals ? compute(double{}, double{}) : compute(double{}, float{});
-  }
-  else
-  {
-    ok = doubleNormals ? compute(float{}, double{}) : compute(float{}, float{});
-  }
+  const bool ok = doublePoints ? (doubleNormals ? run(double{}, double{}) : run(double{}, float{}))
+                               : (doubleNormals ? run(float{}, double{}) : run(float{}, float{}));
   if (!ok)
   {
     return true; // aborted: the output stays empty
   }
   progress(0.85);
 
-  // --- Output ------------------------------------------------------------
-  output->SetPoints(outPoints);
+  // --- Output: geometry, the input's arrays, the normals
+  output->SetPoints(result.points);
   output->SetVerts(input->GetVerts());
   output->SetLines(input->GetLines());
   if (numOutPolys > 0)
   {
-    output->SetPolys(outPolys);
+    output->SetPolys(result.polys);
   }
   output->GetFieldData()->PassData(input->GetFieldData());
-
-  vtkPointData* inPD = input->GetPointData();
   vtkPointData* outPD = output->GetPointData();
-  if (originalPoint.empty())
+  if (result.originalPoint.empty())
   {
-    outPD->PassData(inPD);
+    outPD->PassData(input->GetPointData());
   }
   else
   {
-    const auto n = static_cast<vtkIdType>(originalPoint.size());
-    outPD->CopyAllocate(inPD, n);
-    vtkNew<vtkIdList> from;
-    vtkNew<vtkIdList> to;
-    from->SetNumberOfIds(n);
-    to->SetNumberOfIds(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      from->SetId(i, static_cast<vtkIdType>(originalPoint[static_cast<std::size_t>(i)]));
-      to->SetId(i, i);
-    }
-    outPD->CopyData(inPD, from, to);
-    this->NumberOfSplitPoints += n - numPoints;
+    GatherPointData(input->GetPointData(), outPD, result.originalPoint, settings.threads);
+    this->NumberOfSplitPoints += static_cast<vtkIdType>(result.originalPoint.size()) - numPoints;
   }
-
   vtkCellData* inCD = input->GetCellData();
   vtkCellData* outCD = output->GetCellData();
   if (numStrips == 0)
@@ -613,33 +864,34 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
     for (vtkIdType i = 0; i < numOutCells; ++i)
     {
       from->SetId(i,
-        i < firstStrip ? i
-                       : firstStrip + stripOfTriangle[static_cast<std::size_t>(i - firstStrip)]);
+        i < firstStrip
+          ? i
+          : firstStrip + cache.stripOfTriangle[static_cast<std::size_t>(i - firstStrip)]);
       to->SetId(i, i);
     }
     outCD->CopyData(inCD, from, to);
   }
-
-  if (pointNormals)
+  if (result.pointNormals)
   {
-    li::vtk::detail::SetNormalsKeepingPrevious(outPD, pointNormals);
-    if (pointMask)
+    li::vtk::detail::SetNormalsKeepingPrevious(outPD, result.pointNormals);
+    if (result.pointMask)
     {
-      outPD->AddArray(pointMask);
+      outPD->AddArray(result.pointMask);
     }
   }
-  if (cellNormals)
+  if (result.cellNormals)
   {
-    li::vtk::detail::SetNormalsKeepingPrevious(outCD, cellNormals);
-    if (cellMask)
+    li::vtk::detail::SetNormalsKeepingPrevious(outCD, result.cellNormals);
+    if (result.cellMask)
     {
-      outCD->AddArray(cellMask);
+      outCD->AddArray(result.cellMask);
     }
   }
 
-  // --- Report --------------------------------------------------------------
+  // --- Report
+  this->NumberOfReversedCells += static_cast<vtkIdType>(result.reversedCells);
   const li::NormalsStatistics& statistics =
-    this->ComputePointNormals ? pointStatistics : faceStatistics;
+    this->ComputePointNormals ? result.pointStatistics : result.faceStatistics;
   this->NumberOfDegenerateCells += static_cast<vtkIdType>(statistics.degenerateFaces);
   if (statistics.degenerateFaces > 0)
   {
@@ -647,20 +899,20 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
                     << " polygons are degenerate (fewer than 3 points, zero area, repeated or "
                        "collinear points, NaN/Inf coordinates or point ids out of range) and "
                        "contribute no normal"
-                    << (cellMask ? "; they are flagged in the cell array \"InvalidNormals\"."
-                                 : "."));
+                    << (result.cellMask ? "; they are flagged in the cell array \"InvalidNormals\"."
+                                        : "."));
   }
   if (this->ComputePointNormals)
   {
-    this->NumberOfPointsWithoutNormal +=
-      static_cast<vtkIdType>(pointStatistics.pointsWithoutNormal);
-    if (pointStatistics.pointsWithoutNormal > 0 && numOutPolys > 0)
+    const std::size_t missing = result.pointStatistics.pointsWithoutNormal;
+    this->NumberOfPointsWithoutNormal += static_cast<vtkIdType>(missing);
+    if (missing > 0 && numOutPolys > 0)
     {
-      vtkWarningMacro(<< pointStatistics.pointsWithoutNormal << " of "
-                      << pointNormals->GetNumberOfTuples()
+      vtkWarningMacro(<< missing << " of " << result.pointNormals->GetNumberOfTuples()
                       << " points are used by no valid polygon and have no normal; they were given "
                          "(0, 0, 0)"
-                      << (pointMask ? " and flagged in the point array \"InvalidNormals\"." : "."));
+                      << (result.pointMask ? " and flagged in the point array \"InvalidNormals\"."
+                                           : "."));
     }
   }
   progress(1.0);
@@ -686,4 +938,5 @@ void vtkSurfaceNormals::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfPointsWithoutNormal: " << this->NumberOfPointsWithoutNormal << "\n";
   os << indent << "NumberOfReversedCells: " << this->NumberOfReversedCells << "\n";
   os << indent << "NumberOfSplitPoints: " << this->NumberOfSplitPoints << "\n";
+  os << indent << "NumberOfReusedTopologies: " << this->NumberOfReusedTopologies << "\n";
 }

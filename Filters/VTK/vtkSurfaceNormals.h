@@ -76,23 +76,30 @@
 #define vtkSurfaceNormals_h
 
 #include "LocalIlluminationFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPassInputTypeAlgorithm.h"
+#include "vtkPolyData.h" // for GetOutput
 
 #include <memory> // for std::unique_ptr
 
-class vtkPolyData;
-
-namespace li
-{
-struct NormalsWorkspace;
-}
-
-class LOCALILLUMINATIONFILTERS_EXPORT vtkSurfaceNormals : public vtkPolyDataAlgorithm
+class LOCALILLUMINATIONFILTERS_EXPORT vtkSurfaceNormals : public vtkPassInputTypeAlgorithm
 {
 public:
   static vtkSurfaceNormals* New();
-  vtkTypeMacro(vtkSurfaceNormals, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSurfaceNormals, vtkPassInputTypeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The output as vtkPolyData, as vtkPolyDataNormals::GetOutput() gives it
+   * (nullptr for a composite input, whose output is of the input's type:
+   * use GetOutputDataObject(0)).
+   */
+  vtkPolyData* GetOutput() { return this->GetPolyDataOutput(); }
+  vtkPolyData* GetOutput(int port)
+  {
+    return vtkPolyData::SafeDownCast(this->GetOutputDataObject(port));
+  }
+  ///@}
 
   /// How the normals of the polygons around a point are weighted.
   enum WeightingModes
@@ -261,22 +268,31 @@ public:
   vtkGetMacro(NumberOfSplitPoints, vtkIdType);
   ///@}
 
-  vtkTypeBool ProcessRequest(vtkInformation* request,
-    vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
+  ///@{
+  /**
+   * Blocks of the last execution whose topology (edge structure and
+   * Consistency result) was reused from the execution before, because their
+   * cell arrays were unchanged (same objects, same modification times) and
+   * only points or parameters had changed.
+   */
+  vtkGetMacro(NumberOfReusedTopologies, vtkIdType);
+  ///@}
 
 protected:
   vtkSurfaceNormals();
   ~vtkSurfaceNormals() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
-  virtual int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Normals of one polydata; progress is mapped into [progressBegin, progressEnd].
-  bool Execute(vtkPolyData* input, vtkPolyData* output, double progressBegin, double progressEnd);
+  /// Normals of block `block` (0 for a polydata input); progress is mapped
+  /// into [progressBegin, progressEnd].
+  bool Execute(vtkPolyData* input,
+    vtkPolyData* output,
+    std::size_t block,
+    double progressBegin,
+    double progressEnd);
 
   int WeightingMode = MAX;
   bool ComputePointNormals = true;
@@ -295,11 +311,14 @@ protected:
   vtkIdType NumberOfPointsWithoutNormal = 0;
   vtkIdType NumberOfReversedCells = 0;
   vtkIdType NumberOfSplitPoints = 0;
+  vtkIdType NumberOfReusedTopologies = 0;
 
 private:
-  /// Scratch memory of the normals kernel, kept between executions: a fresh
-  /// 48 MB buffer per run costs more in page faults than the kernel itself.
-  std::unique_ptr<li::NormalsWorkspace> Workspace;
+  /// The kernel's scratch memory and, per block, the topology of the last
+  /// execution (edge structure, Consistency result), kept while the block's
+  /// cell arrays are unchanged.
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
 
   vtkSurfaceNormals(const vtkSurfaceNormals&) = delete;
   void operator=(const vtkSurfaceNormals&) = delete;

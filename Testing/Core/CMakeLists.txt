@@ -9,6 +9,7 @@ li_add_gtest(TestCore
     TestPhongShading.cxx
     TestSurfaceNormals.cxx
     TestMeshTopology.cxx
+    Reference/ReferenceTopology.cxx
   LIBRARIES LocalIllumination::Core
   LABELS core)
 

@@ -2,6 +2,8 @@
 // li::PolygonTopology, OrientConsistently, AutoOrient and SplitSharpEdges on
 // small meshes whose answers are known by construction.
 #include "li/MeshTopology.h"
+#include "li/Orientation.h"
+#include "li/SharpEdges.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -155,7 +157,7 @@ std::vector<std::uint8_t> RandomFlags(std::size_t n, unsigned seed)
 }
 } // namespace
 
-TEST(MeshTopology, PointCellsAreAscendingAndUnique)
+TEST(MeshTopology, PointCornersAreAscendingAndGroupedByCell)
 {
   Mesh m;
   m.points.resize(4);
@@ -165,15 +167,34 @@ TEST(MeshTopology, PointCellsAreAscendingAndUnique)
   m.Add({ 0, 7, 1 }); // 7 is out of range
   const li::PolygonTopology topology(4, m.Cells());
   EXPECT_EQ(topology.NumberOfCells(), 4u);
-  const auto cellsOf = [&](std::size_t p)
+  const auto cornersOf = [&](std::size_t p)
   {
-    const auto s = topology.PointCells(p);
+    const auto s = topology.PointCorners(p);
     return Ids(s.begin(), s.end());
   };
+  const auto cellsOf = [&](std::size_t p)
+  {
+    Ids cells;
+    for (const std::int64_t k : topology.PointCorners(p))
+    {
+      EXPECT_EQ(m.connectivity[static_cast<std::size_t>(k)], static_cast<std::int64_t>(p));
+      cells.push_back(topology.CornerCell(k));
+    }
+    return cells;
+  };
+  EXPECT_EQ(cornersOf(0), (Ids{ 0, 8, 9 }));
   EXPECT_EQ(cellsOf(0), (Ids{ 0, 2, 3 }));
   EXPECT_EQ(cellsOf(1), (Ids{ 0, 1, 3 }));
   EXPECT_EQ(cellsOf(2), (Ids{ 0, 1 }));
-  EXPECT_EQ(cellsOf(3), (Ids{ 1, 2 }));
+  EXPECT_EQ(cellsOf(3), (Ids{ 1, 2, 2 })); // cell 2 has point 3 twice
+  // Half-edges: 0 -> 7 and 7 -> 1 touch an id out of range: no edge.
+  EXPECT_EQ(topology.CornerEdge(9), -1);
+  EXPECT_EQ(topology.CornerEdge(10), -1);
+  EXPECT_EQ(topology.CornerEdge(6), -1);                      // 3 -> 3 has zero length
+  EXPECT_GE(topology.CornerEdge(11), 0);                      // 1 -> 0
+  EXPECT_EQ(topology.CornerEdge(11), topology.CornerEdge(0)); // 0 -> 1 in cell 0
+  EXPECT_EQ(topology.NextCorner(8), 6);
+  EXPECT_EQ(topology.PreviousCorner(6), 8);
 }
 
 TEST(MeshTopology, EdgeNeighborsAndDirections)
@@ -431,8 +452,9 @@ TEST(MeshTopology, SplitSharpEdgesOfACube)
   // The cube's 90-degree edges are no features at 100 degrees.
   const li::SharpEdgeSplit none =
     li::SplitSharpEdges<double>(topology, m.connectivity, normals, 100.0);
-  EXPECT_EQ(none.originalPoint.size(), 8u);
-  EXPECT_EQ(none.connectivity, m.connectivity);
+  EXPECT_EQ(none.addedPoints, 0u);
+  EXPECT_TRUE(none.originalPoint.empty());
+  EXPECT_TRUE(none.connectivity.empty()); // the input connectivity stands
 }
 
 TEST(MeshTopology, SplitSharpEdgesSeparatesFinsAndDegenerateCells)
@@ -464,7 +486,7 @@ TEST(MeshTopology, SplitSharpEdgesSeparatesFinsAndDegenerateCells)
   const li::PolygonTopology flatTopology(6, flat.Cells());
   const li::SharpEdgeSplit flatSplit = li::SplitSharpEdges<double>(
     flatTopology, flat.connectivity, Normals(flat, flat.connectivity), 1.0);
-  EXPECT_EQ(flatSplit.originalPoint.size(), 6u);
+  EXPECT_EQ(flatSplit.addedPoints, 0u);
 }
 
 namespace
@@ -551,5 +573,175 @@ TEST(MeshTopology, SplitSharpEdgesCountsOnASubdividedCubeForAnyThreadCount)
       EXPECT_TRUE(inserted || it->second == normals[c]) << "point " << serial.connectivity[k];
       EXPECT_EQ(serial.originalPoint[serial.connectivity[k]], m.connectivity[k]);
     }
+  }
+}
+
+// --- Against the reference implementation ---------------------------------
+// The first implementation (Testing/Core/Reference) found edge neighbours by
+// intersecting two points' cell lists; the edge structure must reproduce its
+// every answer, bit for bit, on meshes with every irregularity: random flips,
+// fins (non-manifold edges), repeated points, zero-length edges, ids out of
+// range, polygons, lone cells and degenerate cells.
+#include "Reference/ReferenceTopology.h"
+
+namespace
+{
+/// A jittered lat-long sphere of triangles and quads, then `extra` random
+/// polygons over its points (3 to 6 ids, some repeated, some out of range).
+Mesh StressMesh(unsigned seed, int rings, int extra)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  Mesh m;
+  const int segments = 2 * rings;
+  for (int i = 0; i <= rings; ++i)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      const double theta = 3.14159265358979 * (i + (i > 0 && i < rings ? jitter(rng) : 0)) / rings;
+      const double phi = 2 * 3.14159265358979 * (j + jitter(rng)) / segments;
+      m.points.emplace_back(
+        std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    }
+  }
+  const auto id = [&](int i, int j) { return std::int64_t(i * segments + (j % segments)); };
+  std::bernoulli_distribution quad(0.3);
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      if (quad(rng))
+      {
+        m.Add({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+      else
+      {
+        m.Add({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+        m.Add({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+    }
+  }
+  const auto n = static_cast<std::int64_t>(m.points.size());
+  std::uniform_int_distribution<std::int64_t> point(-2, n + 1);
+  std::uniform_int_distribution<int> size(3, 6);
+  std::bernoulli_distribution repeat(0.2);
+  for (int c = 0; c < extra; ++c)
+  {
+    const int k = size(rng);
+    Ids cell;
+    for (int i = 0; i < k; ++i)
+    {
+      cell.push_back(!cell.empty() && repeat(rng) ? cell.back() : point(rng));
+    }
+    m.connectivity.insert(m.connectivity.end(), cell.begin(), cell.end());
+    m.offsets.push_back(static_cast<std::int64_t>(m.connectivity.size()));
+  }
+  // Fins: copies of existing cells' edges with a new apex (non-manifold edges).
+  std::uniform_int_distribution<std::size_t> anyCell(0, m.Size() - 1);
+  for (int f = 0; f < extra / 2; ++f)
+  {
+    const std::size_t c = anyCell(rng);
+    m.Add({ m.connectivity[m.offsets[c]], m.connectivity[m.offsets[c] + 1], point(rng) });
+  }
+  return m;
+}
+
+li::reference::PolygonTopology ReferenceOf(const Mesh& m, const Ids& connectivity)
+{
+  return li::reference::PolygonTopology(m.points.size(), m.CellsWith(connectivity));
+}
+} // namespace
+
+TEST(MeshTopology, EdgeStructureMatchesTheReferenceOnStressMeshes)
+{
+  for (unsigned seed = 1; seed <= 12; ++seed)
+  {
+    Mesh m = StressMesh(seed, 6 + static_cast<int>(seed), 8 * static_cast<int>(seed));
+    const Ids scrambled = li::ReverseCells(m.Cells(), RandomFlags(m.Size(), seed + 100));
+    const li::reference::PolygonTopology reference = ReferenceOf(m, scrambled);
+    for (const unsigned threads : { 1u, 2u, 3u })
+    {
+      const li::PolygonTopology topology(m.points.size(), m.CellsWith(scrambled), threads);
+      const std::string context =
+        "seed " + std::to_string(seed) + ", threads " + std::to_string(threads);
+      const li::EdgeStatistics mine = topology.CountEdges();
+      const li::reference::EdgeStatistics theirs = reference.CountEdges();
+      EXPECT_EQ(mine.boundary, theirs.boundary) << context;
+      EXPECT_EQ(mine.manifold, theirs.manifold) << context;
+      EXPECT_EQ(mine.nonManifold, theirs.nonManifold) << context;
+      Ids a;
+      Ids b;
+      for (std::size_t c = 0; c < m.Size(); ++c)
+      {
+        const auto pts = topology.CellPoints(c);
+        for (std::size_t i = 0; i < pts.size(); ++i)
+        {
+          const std::int64_t p = pts[i];
+          const std::int64_t q = pts[(i + 1) % pts.size()];
+          topology.EdgeNeighbors(static_cast<std::int64_t>(c), p, q, a);
+          reference.EdgeNeighbors(static_cast<std::int64_t>(c), p, q, b);
+          ASSERT_EQ(a, b) << context << ", cell " << c << ", edge " << p << "-" << q;
+        }
+      }
+      for (const bool nonManifold : { true, false })
+      {
+        std::vector<std::uint8_t> mineReversed(m.Size());
+        std::vector<std::uint8_t> theirReversed(m.Size());
+        std::vector<std::int64_t> mineComponent(m.Size());
+        std::vector<std::int64_t> theirComponent(m.Size());
+        const li::OrientationStatistics s1 =
+          li::OrientConsistently(topology, nonManifold, mineReversed, mineComponent);
+        const li::reference::OrientationStatistics s2 =
+          li::reference::OrientConsistently(reference, nonManifold, theirReversed, theirComponent);
+        EXPECT_EQ(mineReversed, theirReversed) << context << ", non-manifold " << nonManifold;
+        EXPECT_EQ(mineComponent, theirComponent) << context;
+        EXPECT_EQ(s1.reversedCells, s2.reversedCells) << context;
+        EXPECT_EQ(s1.components, s2.components) << context;
+        if (li::IsConsistentlyOriented(topology, nonManifold))
+        {
+          EXPECT_EQ(s2.reversedCells, 0u) << context << ": called consistent, reference reverses";
+        }
+        li::AutoOrient<double>(m.points, topology, nonManifold, mineReversed);
+        li::reference::AutoOrient<double>(m.points, reference, nonManifold, theirReversed);
+        EXPECT_EQ(mineReversed, theirReversed) << context << ", AutoOrient";
+      }
+      // Splitting the consistently oriented mesh at several angles.
+      std::vector<std::uint8_t> reversed(m.Size());
+      li::reference::OrientConsistently(reference, true, reversed);
+      const Ids oriented = li::ReverseCells(m.CellsWith(scrambled), reversed);
+      const std::vector<glm::dvec3> normals = Normals(m, oriented);
+      for (const double angle : { 1.0, 30.0, 60.0, 179.0 })
+      {
+        const li::SharpEdgeSplit mineSplit =
+          li::SplitSharpEdges<double>(topology, oriented, normals, angle, threads);
+        const li::reference::SharpEdgeSplit theirSplit =
+          li::reference::SplitSharpEdges<double>(reference, oriented, normals, angle);
+        const std::size_t added = theirSplit.originalPoint.size() - m.points.size();
+        ASSERT_EQ(mineSplit.addedPoints, added) << context << ", angle " << angle;
+        if (added > 0)
+        {
+          EXPECT_EQ(mineSplit.connectivity, theirSplit.connectivity) << context;
+          EXPECT_EQ(mineSplit.originalPoint, theirSplit.originalPoint) << context;
+        }
+        else
+        {
+          EXPECT_EQ(theirSplit.connectivity, oriented) << context;
+        }
+      }
+    }
+  }
+}
+
+TEST(MeshTopology, IsConsistentlyOrientedSeesOneFlippedCell)
+{
+  const Mesh m = Octahedron();
+  EXPECT_TRUE(li::IsConsistentlyOriented(li::PolygonTopology(6, m.Cells()), true));
+  for (std::size_t flip = 0; flip < m.Size(); ++flip)
+  {
+    std::vector<std::uint8_t> flags(m.Size(), 0);
+    flags[flip] = 1;
+    const Ids one = li::ReverseCells(m.Cells(), flags);
+    EXPECT_FALSE(li::IsConsistentlyOriented(li::PolygonTopology(6, m.CellsWith(one)), true))
+      << "cell " << flip;
   }
 }

@@ -1,94 +1,235 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "li/MeshTopology.h"
 
-#include "li/Vector.h"
-
-#include <glm/geometric.hpp>
+#include "li/Parallel.h"
 
 #include <algorithm>
-#include <cmath>
-#include <thread>
+#include <utility>
 
 namespace li
 {
 
-PolygonTopology::PolygonTopology(std::size_t numberOfPoints, const PolygonCells& cells)
-  : CellArray(cells)
-  , NumPoints(numberOfPoints)
-  , LinkOffsets(numberOfPoints + 1, 0)
+namespace
 {
-  const std::size_t numberOfCells = cells.Size();
-  const auto inRange = [numberOfPoints](std::int64_t id)
-  { return id >= 0 && static_cast<std::uint64_t>(id) < numberOfPoints; };
-  // A cell is linked to a point once, even when it repeats the point.
-  std::vector<std::int64_t> lastCell(numberOfPoints, -1);
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+/// A half-edge seen from the smaller point of its edge: the larger point and
+/// the half-edge. Sorting by (other, halfEdge) groups a point's edges.
+struct Spoke
+{
+  std::int64_t other;
+  std::int64_t halfEdge;
+  bool operator<(const Spoke& s) const noexcept
   {
-    for (std::int64_t k = cells.offsets[c]; k < cells.offsets[c + 1]; ++k)
+    return this->other < s.other || (this->other == s.other && this->halfEdge < s.halfEdge);
+  }
+};
+
+void SortSpokes(std::vector<Spoke>& spokes)
+{
+  // A point has a handful of spokes: insertion sort, unless it is a hub.
+  const std::size_t n = spokes.size();
+  if (n > 32)
+  {
+    std::sort(spokes.begin(), spokes.end());
+    return;
+  }
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    const Spoke s = spokes[i];
+    std::size_t j = i;
+    for (; j > 0 && s < spokes[j - 1]; --j)
     {
-      const std::int64_t p = cells.connectivity[k];
-      if (inRange(p) && lastCell[p] != static_cast<std::int64_t>(c))
+      spokes[j] = spokes[j - 1];
+    }
+    spokes[j] = s;
+  }
+}
+} // namespace
+
+PolygonTopology::PolygonTopology(std::size_t numberOfPoints,
+  const PolygonCells& cells,
+  unsigned threads)
+{
+  this->Build(numberOfPoints, cells, threads);
+}
+
+void PolygonTopology::Build(std::size_t numberOfPoints, const PolygonCells& cells, unsigned threads)
+{
+  this->CellArray = cells;
+  this->NumPoints = numberOfPoints;
+  const std::size_t numberOfCells = cells.Size();
+  const std::size_t numberOfCorners =
+    numberOfCells == 0 ? 0 : static_cast<std::size_t>(cells.offsets[numberOfCells]);
+  const unsigned nThreads = ResolveThreads(threads, numberOfCorners);
+  this->NumThreads = nThreads;
+  const std::int64_t* off = cells.offsets.data();
+  const std::int64_t* conn = cells.connectivity.data();
+  const auto inRange = [numberOfPoints](std::int64_t id)
+  { return static_cast<std::uint64_t>(id) < numberOfPoints; };
+
+  // Corner -> cell; every half-edge starts without an edge.
+  this->CornerCells.resize(numberOfCorners);
+  this->CornerEdges.resize(numberOfCorners);
+  ParallelRanges(numberOfCells,
+    nThreads,
+    [&](unsigned, std::size_t begin, std::size_t end)
+    {
+      for (std::size_t c = begin; c < end; ++c)
       {
-        lastCell[p] = static_cast<std::int64_t>(c);
-        ++this->LinkOffsets[p + 1];
+        std::fill(this->CornerCells.begin() + off[c],
+          this->CornerCells.begin() + off[c + 1],
+          static_cast<std::int64_t>(c));
+        std::fill(this->CornerEdges.begin() + off[c],
+          this->CornerEdges.begin() + off[c + 1],
+          std::int64_t(-1));
       }
+    });
+
+  // Corners by point: a counting sort, so each point's corners ascend.
+  std::vector<std::int64_t>& start = this->PointCornerOffsets;
+  start.assign(numberOfPoints + 1, 0);
+  for (std::size_t k = 0; k < numberOfCorners; ++k)
+  {
+    if (inRange(conn[k]))
+    {
+      ++start[static_cast<std::size_t>(conn[k]) + 1];
     }
   }
   for (std::size_t p = 0; p < numberOfPoints; ++p)
   {
-    this->LinkOffsets[p + 1] += this->LinkOffsets[p];
+    start[p + 1] += start[p];
   }
-  this->Links.resize(static_cast<std::size_t>(this->LinkOffsets[numberOfPoints]));
-  // Cells are visited in ascending order, so each point's list is ascending
-  // and a repeat of the same cell is the list's last entry.
-  std::vector<std::int64_t> fill(this->LinkOffsets.begin(), this->LinkOffsets.end() - 1);
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+  this->Corners.resize(static_cast<std::size_t>(start[numberOfPoints]));
   {
-    for (std::int64_t k = cells.offsets[c]; k < cells.offsets[c + 1]; ++k)
+    // Fill positions: start[p] is advanced as corners arrive, then restored.
+    for (std::size_t k = 0; k < numberOfCorners; ++k)
     {
-      const std::int64_t p = cells.connectivity[k];
-      if (inRange(p) &&
-        (fill[p] == this->LinkOffsets[p] ||
-          this->Links[fill[p] - 1] != static_cast<std::int64_t>(c)))
+      if (inRange(conn[k]))
       {
-        this->Links[fill[p]++] = static_cast<std::int64_t>(c);
+        this->Corners[static_cast<std::size_t>(start[static_cast<std::size_t>(conn[k])]++)] =
+          static_cast<std::int64_t>(k);
       }
     }
+    for (std::size_t p = numberOfPoints; p > 0; --p)
+    {
+      start[p] = start[p - 1];
+    }
+    start[0] = 0;
   }
-}
 
-Span<const std::int64_t> PolygonTopology::CellPoints(std::size_t cell) const noexcept
-{
-  const std::int64_t begin = this->CellArray.offsets[cell];
-  const std::int64_t end = this->CellArray.offsets[cell + 1];
-  return { this->CellArray.connectivity.data() + begin, static_cast<std::size_t>(end - begin) };
-}
+  // Edges: each point p groups its spokes to larger points q, over point
+  // ranges; range r's edges are numbered after those of ranges < r.
+  const unsigned nRanges = numberOfPoints == 0 ? 1 : nThreads;
+  this->Ranges.resize(std::max<std::size_t>(this->Ranges.size(), nRanges));
+  ParallelRanges(numberOfPoints,
+    nRanges,
+    [&](unsigned r, std::size_t begin, std::size_t end)
+    {
+      RangeEdges& out = this->Ranges[r];
+      out.offsets.clear();
+      out.halfEdges.clear();
+      out.flags.clear();
+      std::vector<Spoke> spokes;
+      for (std::size_t p = begin; p < end; ++p)
+      {
+        const auto point = static_cast<std::int64_t>(p);
+        spokes.clear();
+        for (std::int64_t i = start[p]; i < start[p + 1]; ++i)
+        {
+          const std::int64_t k = this->Corners[static_cast<std::size_t>(i)];
+          const std::int64_t next = conn[this->NextCorner(k)];
+          if (next > point && inRange(next))
+          {
+            spokes.push_back({ next, k }); // k runs p -> next
+          }
+          const std::int64_t previousCorner = this->PreviousCorner(k);
+          const std::int64_t previous = conn[previousCorner];
+          if (previous > point && inRange(previous))
+          {
+            spokes.push_back({ previous, previousCorner }); // runs previous -> p
+          }
+        }
+        SortSpokes(spokes);
+        for (std::size_t i = 0; i < spokes.size();)
+        {
+          std::size_t j = i;
+          std::uint8_t cellCount = 0;
+          std::int64_t lastCell = -1;
+          const auto edge = static_cast<std::int64_t>(out.flags.size());
+          out.offsets.push_back(static_cast<std::int64_t>(out.halfEdges.size()));
+          for (; j < spokes.size() && spokes[j].other == spokes[i].other; ++j)
+          {
+            const std::int64_t h = spokes[j].halfEdge;
+            out.halfEdges.push_back(h);
+            this->CornerEdges[static_cast<std::size_t>(h)] = edge;
+            const std::int64_t cell = this->CornerCells[static_cast<std::size_t>(h)];
+            if (cell != lastCell)
+            {
+              lastCell = cell;
+              cellCount = static_cast<std::uint8_t>(std::min(cellCount + 1, 3));
+            }
+          }
+          const bool irregular = static_cast<std::size_t>(j - i) != cellCount;
+          out.flags.push_back(static_cast<std::uint8_t>(cellCount | (irregular ? 4 : 0)));
+          i = j;
+        }
+      }
+    });
 
-Span<const std::int64_t> PolygonTopology::PointCells(std::size_t point) const noexcept
-{
-  const std::int64_t begin = this->LinkOffsets[point];
-  const std::int64_t end = this->LinkOffsets[point + 1];
-  return { this->Links.data() + begin, static_cast<std::size_t>(end - begin) };
-}
-
-int EdgeDirection(Span<const std::int64_t> cellPoints, std::int64_t a, std::int64_t b) noexcept
-{
-  const std::size_t n = cellPoints.size();
-  int direction = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  // Number the ranges' edges globally.
+  std::vector<std::int64_t> edgeBase(nRanges + 1, 0);
+  std::vector<std::int64_t> halfEdgeBase(nRanges + 1, 0);
+  for (unsigned r = 0; r < nRanges; ++r)
   {
-    const std::int64_t p = cellPoints[i];
-    const std::int64_t q = cellPoints[i + 1 < n ? i + 1 : 0];
-    if (p == a && q == b)
+    edgeBase[r + 1] = edgeBase[r] + static_cast<std::int64_t>(this->Ranges[r].flags.size());
+    halfEdgeBase[r + 1] =
+      halfEdgeBase[r] + static_cast<std::int64_t>(this->Ranges[r].halfEdges.size());
+  }
+  const auto numberOfEdges = static_cast<std::size_t>(edgeBase[nRanges]);
+  if (nRanges == 1)
+  {
+    std::swap(this->EdgeOffsets, this->Ranges[0].offsets);
+    std::swap(this->EdgeHalfEdges, this->Ranges[0].halfEdges);
+    std::swap(this->EdgeFlags, this->Ranges[0].flags);
+    this->EdgeOffsets.push_back(static_cast<std::int64_t>(this->EdgeHalfEdges.size()));
+    return;
+  }
+  this->EdgeOffsets.resize(numberOfEdges + 1);
+  this->EdgeHalfEdges.resize(static_cast<std::size_t>(halfEdgeBase[nRanges]));
+  this->EdgeFlags.resize(numberOfEdges);
+  this->EdgeOffsets[numberOfEdges] = halfEdgeBase[nRanges];
+  RunThreads(nRanges,
+    [&](unsigned r)
     {
-      return 1;
-    }
-    if (p == b && q == a)
+      const RangeEdges& in = this->Ranges[r];
+      const std::int64_t eBase = edgeBase[r];
+      const std::int64_t hBase = halfEdgeBase[r];
+      for (std::size_t e = 0; e < in.flags.size(); ++e)
+      {
+        this->EdgeOffsets[static_cast<std::size_t>(eBase) + e] = hBase + in.offsets[e];
+      }
+      std::copy(in.flags.begin(), in.flags.end(), this->EdgeFlags.begin() + eBase);
+      std::copy(in.halfEdges.begin(), in.halfEdges.end(), this->EdgeHalfEdges.begin() + hBase);
+      if (eBase != 0)
+      {
+        for (const std::int64_t h : in.halfEdges)
+        {
+          this->CornerEdges[static_cast<std::size_t>(h)] += eBase;
+        }
+      }
+    });
+}
+
+std::int64_t PolygonTopology::OtherCell(std::size_t edge, std::int64_t cell) const noexcept
+{
+  for (const std::int64_t h : this->EdgeCorners(edge))
+  {
+    const std::int64_t c = this->CornerCell(h);
+    if (c != cell)
     {
-      direction = -1;
+      return c;
     }
   }
-  return direction;
+  return -1;
 }
 
 void PolygonTopology::EdgeNeighbors(std::int64_t cell,
@@ -102,37 +243,33 @@ void PolygonTopology::EdgeNeighbors(std::int64_t cell,
   {
     return;
   }
-  // The cells using both points: the intersection of the two ascending
-  // lists, which touches no connectivity. A triangle with both points has the
-  // edge; a larger polygon may have them apart, so it is checked.
-  const Span<const std::int64_t> aCells = this->PointCells(static_cast<std::size_t>(a));
-  const Span<const std::int64_t> bCells = this->PointCells(static_cast<std::size_t>(b));
-  std::size_t i = 0;
-  std::size_t j = 0;
-  while (i < aCells.size() && j < bCells.size())
+  // The edge: a half-edge a -> b or b -> a at one of a's corners.
+  const std::int64_t* conn = this->CellArray.connectivity.data();
+  std::int64_t edge = -1;
+  for (const std::int64_t k : this->PointCorners(static_cast<std::size_t>(a)))
   {
-    if (aCells[i] < bCells[j])
+    if (conn[this->NextCorner(k)] == b)
     {
-      ++i;
+      edge = this->CornerEdge(k);
+      break;
     }
-    else if (bCells[j] < aCells[i])
+    const std::int64_t previous = this->PreviousCorner(k);
+    if (conn[previous] == b)
     {
-      ++j;
+      edge = this->CornerEdge(previous);
+      break;
     }
-    else
+  }
+  if (edge < 0)
+  {
+    return;
+  }
+  for (const std::int64_t h : this->EdgeCorners(static_cast<std::size_t>(edge)))
+  {
+    const std::int64_t c = this->CornerCell(h);
+    if (c != cell && (neighbors.empty() || neighbors.back() != c))
     {
-      const std::int64_t other = aCells[i];
-      ++i;
-      ++j;
-      if (other == cell)
-      {
-        continue;
-      }
-      const Span<const std::int64_t> pts = this->CellPoints(static_cast<std::size_t>(other));
-      if (pts.size() == 3 || EdgeDirection(pts, a, b) != 0)
-      {
-        neighbors.push_back(other);
-      }
+      neighbors.push_back(c);
     }
   }
 }
@@ -140,462 +277,14 @@ void PolygonTopology::EdgeNeighbors(std::int64_t cell,
 EdgeStatistics PolygonTopology::CountEdges() const
 {
   EdgeStatistics statistics;
-  std::vector<std::int64_t> neighbors;
-  const std::size_t numberOfCells = this->NumberOfCells();
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+  for (std::size_t e = 0; e < this->NumberOfEdges(); ++e)
   {
-    const Span<const std::int64_t> pts = this->CellPoints(c);
-    const std::size_t n = pts.size();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::int64_t a = pts[i];
-      const std::int64_t b = pts[i + 1 < n ? i + 1 : 0];
-      if (a == b || a < 0 || b < 0 || static_cast<std::uint64_t>(a) >= this->NumPoints ||
-        static_cast<std::uint64_t>(b) >= this->NumPoints)
-      {
-        continue;
-      }
-      // Count the edge once: at its lowest-id cell, at its first occurrence there.
-      bool first = true;
-      for (std::size_t j = 0; j < i && first; ++j)
-      {
-        const std::int64_t p = pts[j];
-        const std::int64_t q = pts[j + 1 < n ? j + 1 : 0];
-        first = !((p == a && q == b) || (p == b && q == a));
-      }
-      if (!first)
-      {
-        continue;
-      }
-      this->EdgeNeighbors(static_cast<std::int64_t>(c), a, b, neighbors);
-      if (!neighbors.empty() && neighbors.front() < static_cast<std::int64_t>(c))
-      {
-        continue;
-      }
-      if (neighbors.empty())
-      {
-        ++statistics.boundary;
-      }
-      else if (neighbors.size() == 1)
-      {
-        ++statistics.manifold;
-      }
-      else
-      {
-        ++statistics.nonManifold;
-      }
-    }
+    const int cells = this->EdgeCellCount(e);
+    (cells == 1      ? statistics.boundary
+        : cells == 2 ? statistics.manifold
+                     : statistics.nonManifold)++;
   }
   return statistics;
 }
-
-OrientationStatistics OrientConsistently(const PolygonTopology& topology,
-  bool nonManifoldTraversal,
-  Span<std::uint8_t> reversed,
-  Span<std::int64_t> component)
-{
-  OrientationStatistics statistics;
-  const std::size_t numberOfCells = topology.NumberOfCells();
-  std::fill(reversed.begin(), reversed.end(), std::uint8_t(0));
-  std::vector<std::uint8_t> visited(numberOfCells, 0);
-  std::vector<std::int64_t> wave;
-  std::vector<std::int64_t> nextWave;
-  std::vector<std::int64_t> neighbors;
-  std::vector<std::int64_t> current; // a cell's points in its current order
-  for (std::size_t seed = 0; seed < numberOfCells; ++seed)
-  {
-    if (visited[seed])
-    {
-      continue;
-    }
-    const auto piece = static_cast<std::int64_t>(statistics.components++);
-    visited[seed] = 1;
-    if (!component.empty())
-    {
-      component[seed] = piece;
-    }
-    wave.assign(1, static_cast<std::int64_t>(seed));
-    // Breadth-first, wave by wave, as vtkPolyDataNormals::TraverseAndOrder.
-    while (!wave.empty())
-    {
-      nextWave.clear();
-      for (const std::int64_t cell : wave)
-      {
-        const Span<const std::int64_t> pts = topology.CellPoints(static_cast<std::size_t>(cell));
-        current.assign(pts.begin(), pts.end());
-        if (reversed[cell])
-        {
-          std::reverse(current.begin(), current.end());
-        }
-        const std::size_t n = current.size();
-        for (std::size_t j = 0; j < n; ++j)
-        {
-          const std::int64_t a = current[j];
-          const std::int64_t b = current[j + 1 < n ? j + 1 : 0];
-          topology.EdgeNeighbors(cell, a, b, neighbors);
-          if (neighbors.size() != 1 && !nonManifoldTraversal)
-          {
-            continue;
-          }
-          for (const std::int64_t neighbor : neighbors)
-          {
-            if (visited[neighbor])
-            {
-              continue;
-            }
-            // We run a -> b; a consistent neighbour runs b -> a.
-            const Span<const std::int64_t> neighborPts =
-              topology.CellPoints(static_cast<std::size_t>(neighbor));
-            if (EdgeDirection(neighborPts, b, a) != 1)
-            {
-              reversed[neighbor] = 1;
-              ++statistics.reversedCells;
-            }
-            visited[neighbor] = 1;
-            if (!component.empty())
-            {
-              component[neighbor] = piece;
-            }
-            nextWave.push_back(neighbor);
-          }
-        }
-      }
-      std::swap(wave, nextWave);
-    }
-  }
-  return statistics;
-}
-
-template<typename P>
-OrientationStatistics AutoOrient(Span<const Vec3<P>> points,
-  const PolygonTopology& topology,
-  bool nonManifoldTraversal,
-  Span<std::uint8_t> reversed)
-{
-  const std::size_t numberOfCells = topology.NumberOfCells();
-  std::vector<std::int64_t> component(numberOfCells, 0);
-  OrientationStatistics statistics =
-    OrientConsistently(topology, nonManifoldTraversal, reversed, component);
-
-  struct Piece
-  {
-    bool closed = true;
-    bool hasReference = false;
-    glm::dvec3 reference{ 0.0 };
-    double volume = 0.0;         // 6 V, with the cells' current orientation
-    double absoluteVolume = 0.0; // sum of |6 V| of the tetrahedra
-    double keptArea = 0.0;       // area of cells in their input orientation
-    double reversedArea = 0.0;   // area of cells the traversal reversed
-  };
-  std::vector<Piece> pieces(statistics.components);
-  std::vector<std::int64_t> neighbors;
-  const std::size_t numberOfPoints = points.size();
-  const auto valid = [numberOfPoints](std::int64_t id)
-  { return id >= 0 && static_cast<std::uint64_t>(id) < numberOfPoints; };
-
-  for (std::size_t c = 0; c < numberOfCells; ++c)
-  {
-    Piece& piece = pieces[component[c]];
-    const Span<const std::int64_t> pts = topology.CellPoints(c);
-    const std::size_t n = pts.size();
-    // Open: an edge that no other cell shares.
-    for (std::size_t i = 0; i < n && piece.closed; ++i)
-    {
-      const std::int64_t a = pts[i];
-      const std::int64_t b = pts[i + 1 < n ? i + 1 : 0];
-      if (a == b)
-      {
-        continue;
-      }
-      topology.EdgeNeighbors(static_cast<std::int64_t>(c), a, b, neighbors);
-      piece.closed = !neighbors.empty();
-    }
-    if (n < 3)
-    {
-      continue;
-    }
-    bool finite = true;
-    for (std::size_t i = 0; i < n && finite; ++i)
-    {
-      finite = valid(pts[i]) && IsFinite(points[static_cast<std::size_t>(pts[i])]);
-    }
-    if (!finite)
-    {
-      continue;
-    }
-    const auto point = [&](std::size_t i)
-    { return glm::dvec3(points[static_cast<std::size_t>(pts[i])]); };
-    if (!piece.hasReference)
-    {
-      piece.reference = point(0);
-      piece.hasReference = true;
-    }
-    // Fan from the first point, in the input order; the sign follows the flag.
-    const double sign = reversed[c] ? -1.0 : 1.0;
-    const glm::dvec3 p0 = point(0) - piece.reference;
-    glm::dvec3 areaVector(0.0);
-    double volume = 0.0;
-    for (std::size_t i = 1; i + 1 < n; ++i)
-    {
-      const glm::dvec3 p1 = point(i) - piece.reference;
-      const glm::dvec3 p2 = point(i + 1) - piece.reference;
-      const double tetrahedron = glm::dot(p0, glm::cross(p1, p2));
-      volume += tetrahedron;
-      piece.absoluteVolume += std::abs(tetrahedron);
-      areaVector += glm::cross(p1 - p0, p2 - p0);
-    }
-    piece.volume += sign * volume;
-    const double area = 0.5 * glm::length(areaVector);
-    (reversed[c] ? piece.reversedArea : piece.keptArea) += std::isfinite(area) ? area : 0.0;
-  }
-
-  std::vector<std::uint8_t> flipPiece(pieces.size(), 0);
-  for (std::size_t k = 0; k < pieces.size(); ++k)
-  {
-    const Piece& piece = pieces[k];
-    if (piece.closed)
-    {
-      ++statistics.closedComponents;
-    }
-    const bool volumeDecides = piece.closed && std::isfinite(piece.volume) &&
-      std::abs(piece.volume) > 1e-6 * piece.absoluteVolume;
-    if (volumeDecides)
-    {
-      ++statistics.orientedByVolume;
-      flipPiece[k] = piece.volume < 0.0;
-    }
-    else
-    {
-      flipPiece[k] = piece.reversedArea > piece.keptArea;
-    }
-  }
-  std::size_t reversedCells = 0;
-  for (std::size_t c = 0; c < numberOfCells; ++c)
-  {
-    reversed[c] = static_cast<std::uint8_t>(reversed[c] ^ flipPiece[component[c]]);
-    reversedCells += reversed[c];
-  }
-  statistics.reversedCells = reversedCells;
-  return statistics;
-}
-
-std::vector<std::int64_t> ReverseCells(const PolygonCells& cells, Span<const std::uint8_t> reversed)
-{
-  std::vector<std::int64_t> connectivity(cells.connectivity.begin(), cells.connectivity.end());
-  const std::size_t numberOfCells = cells.Size();
-  for (std::size_t c = 0; c < numberOfCells; ++c)
-  {
-    if (reversed[c])
-    {
-      std::reverse(
-        connectivity.begin() + cells.offsets[c], connectivity.begin() + cells.offsets[c + 1]);
-    }
-  }
-  return connectivity;
-}
-
-namespace
-{
-/// A cell around a point that gets a duplicate of the point: region > 0 of
-/// the point's `regions` regions.
-struct SplitEntry
-{
-  std::int64_t point;
-  std::int64_t cell;
-  int region;
-  int regions;
-};
-
-/// Labels the regions around each point of [begin, end) and appends the
-/// cells outside region 0, in ascending point order.
-template<typename N>
-void LabelRegions(const PolygonTopology& topology,
-  Span<const Vec3<N>> faceNormals,
-  double cosAngle,
-  std::size_t begin,
-  std::size_t end,
-  std::vector<SplitEntry>& entries)
-{
-  std::vector<int> region;        // region of each cell around the point
-  std::vector<std::size_t> stack; // positions in the point's cell list
-  std::vector<std::int64_t> neighbors;
-  const auto degenerate = [&faceNormals](std::int64_t cell)
-  {
-    const Vec3<N>& n = faceNormals[static_cast<std::size_t>(cell)];
-    return n.x == N(0) && n.y == N(0) && n.z == N(0);
-  };
-  for (std::size_t p = begin; p < end; ++p)
-  {
-    const Span<const std::int64_t> around = topology.PointCells(p);
-    const std::size_t count = around.size();
-    if (count <= 1)
-    {
-      continue;
-    }
-    region.assign(count, -1);
-    int numberOfRegions = 0;
-    const auto pointId = static_cast<std::int64_t>(p);
-    for (std::size_t seed = 0; seed < count; ++seed)
-    {
-      if (region[seed] >= 0 || degenerate(around[seed]))
-      {
-        continue;
-      }
-      region[seed] = numberOfRegions;
-      stack.assign(1, seed);
-      while (!stack.empty())
-      {
-        const std::size_t at = stack.back();
-        stack.pop_back();
-        const std::int64_t cell = around[at];
-        const Span<const std::int64_t> pts = topology.CellPoints(static_cast<std::size_t>(cell));
-        const std::size_t n = pts.size();
-        const glm::dvec3 normal(faceNormals[static_cast<std::size_t>(cell)]);
-        // The edges through p: (previous, p) and (p, next) at each use of p.
-        for (std::size_t i = 0; i < n; ++i)
-        {
-          if (pts[i] != pointId)
-          {
-            continue;
-          }
-          const std::int64_t ends[2] = { pts[i + 1 < n ? i + 1 : 0], pts[i > 0 ? i - 1 : n - 1] };
-          for (const std::int64_t q : ends)
-          {
-            topology.EdgeNeighbors(cell, pointId, q, neighbors);
-            if (neighbors.size() != 1)
-            {
-              continue; // boundary or non-manifold: always a separation
-            }
-            const std::int64_t other = neighbors.front();
-            const std::size_t otherAt = static_cast<std::size_t>(
-              std::lower_bound(around.begin(), around.end(), other) - around.begin());
-            if (otherAt >= count || around[otherAt] != other || region[otherAt] >= 0 ||
-              degenerate(other))
-            {
-              continue;
-            }
-            const glm::dvec3 otherNormal(faceNormals[static_cast<std::size_t>(other)]);
-            if (glm::dot(normal, otherNormal) > cosAngle)
-            {
-              region[otherAt] = numberOfRegions;
-              stack.push_back(otherAt);
-            }
-          }
-        }
-      }
-      ++numberOfRegions;
-    }
-    if (numberOfRegions <= 1)
-    {
-      continue;
-    }
-    // Degenerate cells (no normal) keep the point (region -1 counts as 0).
-    for (std::size_t at = 0; at < count; ++at)
-    {
-      if (region[at] > 0)
-      {
-        entries.push_back({ pointId, around[at], region[at], numberOfRegions });
-      }
-    }
-  }
-}
-} // namespace
-
-template<typename N>
-SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
-  Span<const std::int64_t> connectivity,
-  Span<const Vec3<N>> faceNormals,
-  double featureAngle,
-  unsigned threads)
-{
-  constexpr double degreesToRadians = 3.14159265358979323846 / 180.0;
-  const double cosAngle = std::cos(featureAngle * degreesToRadians);
-  const std::size_t numberOfPoints = topology.NumberOfPoints();
-  const PolygonCells& cells = topology.Cells();
-
-  // Regions, in parallel over contiguous point ranges; each range's entries
-  // are in ascending point order, so their concatenation is the serial order.
-  if (threads == 0)
-  {
-    threads = std::max(1u, std::thread::hardware_concurrency());
-  }
-  constexpr std::size_t minimumPointsPerThread = 4096;
-  const std::size_t ranges = std::max<std::size_t>(
-    1, std::min<std::size_t>(threads, numberOfPoints / minimumPointsPerThread));
-  std::vector<std::vector<SplitEntry>> entries(ranges);
-  const auto rangeBegin = [&](std::size_t r) { return numberOfPoints * r / ranges; };
-  if (ranges == 1)
-  {
-    LabelRegions(topology, faceNormals, cosAngle, 0, numberOfPoints, entries[0]);
-  }
-  else
-  {
-    std::vector<std::thread> workers;
-    for (std::size_t r = 0; r < ranges; ++r)
-    {
-      workers.emplace_back(
-        [&, r] {
-          LabelRegions(
-            topology, faceNormals, cosAngle, rangeBegin(r), rangeBegin(r + 1), entries[r]);
-        });
-    }
-    for (auto& worker : workers)
-    {
-      worker.join();
-    }
-  }
-
-  // New ids, serially: the duplicates of point p follow those of p - 1, one
-  // per region beyond the first, as vtkPolyDataNormals numbers them.
-  SharpEdgeSplit split;
-  split.connectivity.assign(connectivity.begin(), connectivity.end());
-  split.originalPoint.resize(numberOfPoints);
-  for (std::size_t p = 0; p < numberOfPoints; ++p)
-  {
-    split.originalPoint[p] = static_cast<std::int64_t>(p);
-  }
-  std::int64_t current = -1;
-  std::int64_t base = 0;
-  for (const auto& range : entries)
-  {
-    for (const SplitEntry& e : range)
-    {
-      if (e.point != current)
-      {
-        current = e.point;
-        base = static_cast<std::int64_t>(split.originalPoint.size());
-        split.originalPoint.resize(split.originalPoint.size() + e.regions - 1, e.point);
-      }
-      const std::int64_t replacement = base + e.region - 1;
-      for (std::int64_t k = cells.offsets[e.cell]; k < cells.offsets[e.cell + 1]; ++k)
-      {
-        if (split.connectivity[k] == e.point)
-        {
-          split.connectivity[k] = replacement;
-        }
-      }
-    }
-  }
-  return split;
-}
-
-template OrientationStatistics AutoOrient<float>(Span<const Vec3<float>>,
-  const PolygonTopology&,
-  bool,
-  Span<std::uint8_t>);
-template OrientationStatistics AutoOrient<double>(Span<const Vec3<double>>,
-  const PolygonTopology&,
-  bool,
-  Span<std::uint8_t>);
-template SharpEdgeSplit SplitSharpEdges<float>(const PolygonTopology&,
-  Span<const std::int64_t>,
-  Span<const Vec3<float>>,
-  double,
-  unsigned);
-template SharpEdgeSplit SplitSharpEdges<double>(const PolygonTopology&,
-  Span<const std::int64_t>,
-  Span<const Vec3<double>>,
-  double,
-  unsigned);
 
 } // namespace li

@@ -1,23 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file MeshTopology.h
- * @brief Topology of polygon meshes: cells around points, edge neighbours,
- * consistent and outward orientation, splitting along sharp edges.
+ * @brief The edge structure of a polygon mesh, built once in linear time:
+ * the corners of each point, the edge of each half-edge, the half-edges of
+ * each edge and how many cells share it. Orientation (li/Orientation.h) and
+ * splitting (li/SharpEdges.h) are built on it.
  *
- * Cells use vtkCellArray's layout (li::PolygonCells). Every function here is
- * deterministic: cells are visited in ascending id order and the cells around
- * a point are listed in ascending id order, so the same input always gives the
- * same output. All are serial except SplitSharpEdges, which may use threads
- * with a result independent of their number.
- *
- * Conventions:
- * - An edge {a, b} of a cell is a pair of consecutive points of the cell
- *   (the last point is followed by the first); a != b. Repeated consecutive
- *   points (a zero-length edge) make no edge.
+ * Cells use vtkCellArray's layout (li::PolygonCells). Vocabulary:
+ * - A *corner* is a position k of the connectivity: point connectivity[k]
+ *   of cell CornerCell(k). Corner k is also the *half-edge* from that point
+ *   to the cell's next point (the last point is followed by the first).
+ * - An *edge* {a, b} is a pair of distinct points joined by at least one
+ *   half-edge, in either direction. Half-edges of zero length (repeated
+ *   consecutive points) and half-edges touching a point id outside
+ *   [0, numberOfPoints) belong to no edge.
+ * - An edge is a *boundary* edge when one cell has it, *manifold* when two
+ *   cells have it, *non-manifold* when three or more do (cells are counted
+ *   once even if they use the edge twice).
  * - Reversing a cell reverses its whole point list (p0 p1 ... pn-1 becomes
  *   pn-1 ... p1 p0), as vtkPolyData::ReverseCell does.
- * - Point ids outside [0, numberOfPoints) are ignored by the topology (the
- *   cell is not linked to them); they are left unchanged when rewriting.
+ *
+ * Construction is linear in the connectivity's size: the corners are
+ * bucketed by point with a counting sort; each point's half-edges to
+ * higher-numbered points are then sorted by that point (a handful per point)
+ * and grouped into edges. Edges are numbered by (smaller point, larger
+ * point); every list is ascending, so the structure is the same for any
+ * thread count. The topology depends on the cells and the number of points
+ * only, never on coordinates: it can be kept while only the points move.
  */
 #ifndef LI_MESH_TOPOLOGY_H
 #define LI_MESH_TOPOLOGY_H
@@ -41,29 +50,88 @@ struct EdgeStatistics
 };
 
 /**
- * The cells around each point of a polygon mesh (vtkPolyData's "links"), in a
- * compressed row layout, and the edge-neighbour queries built on them. Holds a
- * view of the cells: the arrays must outlive the topology.
+ * The edge structure of a polygon mesh. Holds a view of the cells: their
+ * arrays must outlive the topology (or the next Build).
  */
 class PolygonTopology
 {
 public:
-  PolygonTopology(std::size_t numberOfPoints, const PolygonCells& cells);
+  PolygonTopology() = default;
+  /// Build(numberOfPoints, cells, threads).
+  PolygonTopology(std::size_t numberOfPoints, const PolygonCells& cells, unsigned threads = 1);
+
+  /**
+   * (Re)builds the structure for a mesh, reusing this object's memory.
+   * threads: as li::ResolveThreads (0: automatic); the structure is the
+   * same for every value.
+   */
+  void Build(std::size_t numberOfPoints, const PolygonCells& cells, unsigned threads = 1);
 
   std::size_t NumberOfPoints() const noexcept { return this->NumPoints; }
   std::size_t NumberOfCells() const noexcept { return this->CellArray.Size(); }
+  std::size_t NumberOfEdges() const noexcept { return this->EdgeFlags.size(); }
   const PolygonCells& Cells() const noexcept { return this->CellArray; }
 
   /// The point ids of a cell, in the cell's order.
-  Span<const std::int64_t> CellPoints(std::size_t cell) const noexcept;
+  Span<const std::int64_t> CellPoints(std::size_t cell) const noexcept
+  {
+    const std::int64_t begin = this->CellArray.offsets[cell];
+    const std::int64_t end = this->CellArray.offsets[cell + 1];
+    return { this->CellArray.connectivity.data() + begin, static_cast<std::size_t>(end - begin) };
+  }
 
-  /// The cells that use a point, ascending, each once.
-  Span<const std::int64_t> PointCells(std::size_t point) const noexcept;
+  /// The cell of corner k.
+  std::int64_t CornerCell(std::int64_t k) const noexcept
+  {
+    return this->CornerCells[static_cast<std::size_t>(k)];
+  }
+  /// The corner after k in its cell (the end of half-edge k).
+  std::int64_t NextCorner(std::int64_t k) const noexcept
+  {
+    const std::int64_t end =
+      this->CellArray.offsets[static_cast<std::size_t>(this->CornerCell(k)) + 1];
+    return k + 1 < end ? k + 1
+                       : this->CellArray.offsets[static_cast<std::size_t>(this->CornerCell(k))];
+  }
+  /// The corner before k in its cell (half-edge PreviousCorner(k) ends at k).
+  std::int64_t PreviousCorner(std::int64_t k) const noexcept
+  {
+    const auto cell = static_cast<std::size_t>(this->CornerCell(k));
+    return k > this->CellArray.offsets[cell] ? k - 1 : this->CellArray.offsets[cell + 1] - 1;
+  }
+
+  /// The corners at a point, ascending (so grouped by cell, cells ascending;
+  /// a cell that repeats the point has several).
+  Span<const std::int64_t> PointCorners(std::size_t point) const noexcept
+  {
+    const std::int64_t begin = this->PointCornerOffsets[point];
+    const std::int64_t end = this->PointCornerOffsets[point + 1];
+    return { this->Corners.data() + begin, static_cast<std::size_t>(end - begin) };
+  }
+
+  /// The edge of half-edge k, or -1 if it belongs to none.
+  std::int64_t CornerEdge(std::int64_t k) const noexcept
+  {
+    return this->CornerEdges[static_cast<std::size_t>(k)];
+  }
+  /// The half-edges of an edge, ascending (so their cells ascend).
+  Span<const std::int64_t> EdgeCorners(std::size_t edge) const noexcept
+  {
+    const std::int64_t begin = this->EdgeOffsets[edge];
+    const std::int64_t end = this->EdgeOffsets[edge + 1];
+    return { this->EdgeHalfEdges.data() + begin, static_cast<std::size_t>(end - begin) };
+  }
+  /// Distinct cells sharing an edge: 1, 2, or 3 for three or more.
+  int EdgeCellCount(std::size_t edge) const noexcept { return this->EdgeFlags[edge] & 3; }
+  /// Whether every cell of the edge has it once (one half-edge per cell).
+  bool EdgeIsRegular(std::size_t edge) const noexcept { return (this->EdgeFlags[edge] & 4) == 0; }
+  /// The cell of a manifold edge other than `cell`.
+  std::int64_t OtherCell(std::size_t edge, std::int64_t cell) const noexcept;
 
   /**
    * Replaces `neighbors` by the cells other than `cell` that have {a, b} as an
    * edge (in either direction), ascending. One neighbour: a manifold edge;
-   * none: a boundary edge; several: a non-manifold edge.
+   * none: a boundary edge (or no edge); several: a non-manifold edge.
    */
   void EdgeNeighbors(std::int64_t cell,
     std::int64_t a,
@@ -73,111 +141,30 @@ public:
   /// Counts the undirected edges of the mesh by how many cells share them.
   EdgeStatistics CountEdges() const;
 
+  /// The thread count Build resolved (for passes built on this topology).
+  unsigned Threads() const noexcept { return this->NumThreads; }
+
 private:
+  /// The edges one thread found for its point range, before numbering.
+  struct RangeEdges
+  {
+    std::vector<std::int64_t> offsets; ///< local edge -> first half-edge in halfEdges
+    std::vector<std::int64_t> halfEdges;
+    std::vector<std::uint8_t> flags;
+  };
+
   PolygonCells CellArray;
   std::size_t NumPoints = 0;
-  std::vector<std::int64_t> LinkOffsets; ///< NumPoints + 1 entries
-  std::vector<std::int64_t> Links;       ///< cell ids, ascending per point
+  unsigned NumThreads = 1;
+  std::vector<std::int64_t> CornerCells;        ///< corner -> cell
+  std::vector<std::int64_t> PointCornerOffsets; ///< NumPoints + 1 entries
+  std::vector<std::int64_t> Corners;            ///< corners, ascending per point
+  std::vector<std::int64_t> CornerEdges;        ///< half-edge -> edge, or -1
+  std::vector<std::int64_t> EdgeOffsets;        ///< NumberOfEdges() + 1 entries
+  std::vector<std::int64_t> EdgeHalfEdges;      ///< half-edges, ascending per edge
+  std::vector<std::uint8_t> EdgeFlags;          ///< bits 0-1: cells (1, 2, 3+); bit 2: irregular
+  std::vector<RangeEdges> Ranges;               ///< scratch of a parallel Build
 };
-
-/**
- * +1 if the point list has the directed edge a -> b, -1 if it has b -> a
- * (and not a -> b), 0 if {a, b} is not an edge of it.
- */
-int EdgeDirection(Span<const std::int64_t> cellPoints, std::int64_t a, std::int64_t b) noexcept;
-
-/// What an orientation pass did.
-struct OrientationStatistics
-{
-  std::size_t reversedCells = 0;    ///< cells whose point order must be reversed
-  std::size_t components = 0;       ///< connected pieces traversed (each from its own seed)
-  std::size_t closedComponents = 0; ///< AutoOrient only: pieces without a boundary edge
-  std::size_t orientedByVolume = 0; ///< AutoOrient only: pieces oriented by their signed volume
-};
-
-/**
- * Makes neighbouring cells agree in orientation: across a shared edge, one
- * cell must run a -> b and the other b -> a. Each connected piece is
- * traversed breadth-first from its lowest-id cell, which keeps its input
- * order; a neighbour is reversed when it runs the shared edge the same way.
- * The traversal crosses manifold edges always and non-manifold edges only
- * with nonManifoldTraversal (vtkPolyDataNormals' NonManifoldTraversal; on
- * there, pieces joined only by a non-manifold edge are oriented
- * separately). Non-orientable meshes (a Moebius strip) get an orientation
- * that is consistent along the traversal tree.
- *
- * reversed (size cells) receives 1 for each cell to reverse; optional
- * component (size cells) receives the piece index of each cell, numbered in
- * order of their seeds.
- */
-OrientationStatistics OrientConsistently(const PolygonTopology& topology,
-  bool nonManifoldTraversal,
-  Span<std::uint8_t> reversed,
-  Span<std::int64_t> component = {});
-
-/**
- * OrientConsistently, then turns each connected piece as a whole:
- * - a closed piece (no boundary edge) faces outward: it is reversed when its
- *   signed volume (the sum of the tetrahedra from a reference point over its
- *   fan-triangulated cells, in double) is negative. A volume too small to
- *   trust (|V| <= 1e-6 of the sum of the tetrahedra's absolute volumes, e.g.
- *   a flat double-sided sheet) falls back to the rule for open pieces.
- * - an open piece has no outside. It keeps the orientation of the majority
- *   of its input area: it is reversed only when the cells the traversal
- *   reversed cover more area than the others. So a lone open triangle, or any
- *   open surface that was already consistent, keeps its input orientation
- *   (vtkPolyDataNormals' AutoOrientNormals makes the left-most cell face -x
- *   instead, which flips half of all lone triangles).
- * Cells with NaN/Inf coordinates add neither volume nor area.
- */
-template<typename P>
-OrientationStatistics AutoOrient(Span<const Vec3<P>> points,
-  const PolygonTopology& topology,
-  bool nonManifoldTraversal,
-  Span<std::uint8_t> reversed);
-
-/**
- * The connectivity with every cell flagged in `reversed` reversed (same
- * offsets). reversed.size() must be cells.Size().
- */
-std::vector<std::int64_t> ReverseCells(const PolygonCells& cells,
-  Span<const std::uint8_t> reversed);
-
-/// A mesh split along its sharp edges.
-struct SharpEdgeSplit
-{
-  /// The rewritten point ids, with the input cells' offsets.
-  std::vector<std::int64_t> connectivity;
-  /// Output point -> input point it duplicates. Entries [0, numberOfPoints)
-  /// are the identity; the duplicates follow, ordered by the input point
-  /// they copy, then by the region they serve.
-  std::vector<std::int64_t> originalPoint;
-};
-
-/**
- * Duplicates points along sharp edges, as vtkPolyDataNormals' Splitting does,
- * so that point normals do not blend across them. Around each point, its cells
- * form regions: two cells that share a manifold edge through the point are in
- * one region when the angle between their normals is below featureAngle
- * (dot > cos(featureAngle)); boundary and non-manifold edges always separate.
- * The region of the point's lowest-id cell keeps the point; every other region
- * gets a new point. Degenerate cells (normal (0, 0, 0)) neither join nor split
- * regions: they keep the original point (vtkPolyDataNormals splits them off,
- * which only adds points without a normal).
- *
- * connectivity: the cells to rewrite (e.g. after ReverseCells), with the
- * topology's offsets and the same point sets per cell. faceNormals: one unit
- * normal (or zero) per cell of that connectivity. The point numbering equals
- * vtkPolyDataNormals' for the same mesh. threads: std::threads labelling the
- * regions over point ranges (0: hardware concurrency); the result is the same
- * for every value.
- */
-template<typename N>
-SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
-  Span<const std::int64_t> connectivity,
-  Span<const Vec3<N>> faceNormals,
-  double featureAngle,
-  unsigned threads = 1);
 
 } // namespace li
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "li/SurfaceNormals.h"
 
+#include "li/Parallel.h"
 #include "li/PlaneNormal.h"
 #include "li/Vector.h"
 
@@ -15,10 +16,8 @@
 #endif
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -167,80 +166,6 @@ LI_FORCE_INLINE void AddOwnedCorners(const Add& add,
 
 /// Squared sine below which a face counts as collinear (as li::PlaneNormal).
 constexpr double kCollinearSine2 = kCollinearSine * kCollinearSine;
-
-unsigned ResolveThreads(unsigned requested, std::size_t work)
-{
-  if (requested != 0)
-  {
-    return requested; // as asked, even for tiny inputs (ranges may be empty)
-  }
-  // Automatic: the hardware's threads, but tiny inputs are not worth a
-  // thread (only speed depends on this, never the result).
-  const unsigned n = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t useful = std::max<std::size_t>(1, work / 4096);
-  return static_cast<unsigned>(std::min<std::size_t>(n, useful));
-}
-
-/// Runs body(t) for t in [0, n): t = 0 on the calling thread.
-template<typename Body>
-void RunThreads(unsigned n, const Body& body)
-{
-  if (n <= 1)
-  {
-    body(0u);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(n - 1);
-  for (unsigned t = 1; t < n; ++t)
-  {
-    pool.emplace_back([&body, t]() { body(t); });
-  }
-  body(0u);
-  for (std::thread& thread : pool)
-  {
-    thread.join();
-  }
-}
-
-/// A reusable barrier for the n threads of one RunThreads call: spins
-/// briefly, then yields (the machine may have fewer free cores than threads).
-class SpinBarrier
-{
-public:
-  explicit SpinBarrier(unsigned n)
-    : Count(n)
-  {
-  }
-  void Wait()
-  {
-    const unsigned generation = this->Generation.load(std::memory_order_acquire);
-    if (this->Arrived.fetch_add(1, std::memory_order_acq_rel) + 1 == this->Count)
-    {
-      this->Arrived.store(0, std::memory_order_relaxed);
-      this->Generation.fetch_add(1, std::memory_order_acq_rel);
-      return;
-    }
-    for (unsigned spin = 0; this->Generation.load(std::memory_order_acquire) == generation; ++spin)
-    {
-      if (spin >= 64)
-      {
-        std::this_thread::yield();
-      }
-    }
-  }
-
-private:
-  const unsigned Count;
-  std::atomic<unsigned> Arrived{ 0 };
-  std::atomic<unsigned> Generation{ 0 };
-};
-
-/// [begin, end) of part t of n equal parts of [0, size).
-inline std::size_t PartBegin(std::size_t size, unsigned t, unsigned n)
-{
-  return static_cast<std::size_t>((static_cast<unsigned long long>(size) * t) / n);
-}
 
 /// Bounding box of the finite points among [begin, end), in the points' own
 /// type (min and max are exact).
@@ -543,9 +468,6 @@ inline bool IdsInRange(const std::int64_t* ids, std::int64_t n, std::uint64_t si
   }
   return true;
 }
-
-/// Most threads of the parallel path.
-constexpr unsigned kMaxThreads = 254;
 
 /// The float fast path for triangles of float points: the squared edge
 /// lengths, scaled by the exact power of two scale^2, must lie in
@@ -1208,8 +1130,7 @@ NormalsStatistics PointNormalsImpl(Span<const Vec3<P>> points,
   NormalsStatistics stats;
   const std::size_t nPoints = points.size();
   const std::size_t nFaces = cells.Size();
-  const unsigned nThreads =
-    std::min(kMaxThreads, ResolveThreads(requestedThreads, std::max(nPoints, nFaces)));
+  const unsigned nThreads = ResolveThreads(requestedThreads, std::max(nPoints, nFaces));
   std::uint8_t* valid = pointValid.size() == nPoints ? pointValid.data() : nullptr;
   // Accumulate straight into the output when the types agree, else into a
   // scratch array (left uninitialized: zeroing it is its first touch).
@@ -1275,7 +1196,7 @@ NormalsStatistics PointNormalsImpl(Span<const Vec3<P>> points,
   std::vector<std::size_t> missing(nThreads, 0);
   // One team of threads for the four passes, with a barrier between them
   // (starting threads per pass costs more than the passes on busy machines).
-  SpinBarrier barrier(nThreads);
+  Barrier barrier(nThreads);
   // Face ranges: thread 0 checks no owners (it owns every point it meets),
   // so it gets 10% more faces. Only speed depends on the partition.
   const auto FaceBegin = [nFaces, nThreads](unsigned t) -> std::size_t

@@ -69,7 +69,7 @@ struct NormalsOptions
   NormalWeighting weighting = NormalWeighting::Max;
   /// Accumulate the weighted sums in double (true) or float (false).
   bool doubleAccumulation = true;
-  /// Worker threads (std::thread); 0 means std::thread::hardware_concurrency().
+  /// Worker threads (std::thread); 0 is automatic (li::ResolveThreads, Parallel.h).
   /// The result is bit-identical for every value.
   unsigned threads = 1;
   /// Optional scratch memory reused across calls (nullptr: allocate per call).
@@ -141,7 +141,7 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
  * owned by the thread whose range holds its first face, and only its owner
  * adds to its sum, in increasing face order. Every point's sum is therefore
  * the same sequence of floating-point additions for any thread count, and the
- * result is bit-identical for every options.threads (up to 254 are used).
+ * result is bit-identical for every options.threads (up to li::kMaxThreads are used).
  * Each thread walks only its own range, then the few faces of later ranges
  * that touch its points (listed by their threads): faces with corners of
  * several owners are evaluated by each owner, a thin seam on meshes with a

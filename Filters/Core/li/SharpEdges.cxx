@@ -1,0 +1,293 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "li/SharpEdges.h"
+
+#include "li/Parallel.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace li
+{
+
+namespace
+{
+/// A cell around a point that gets a duplicate of the point: region > 0 of
+/// the point's `regions` regions.
+struct SplitEntry
+{
+  std::int64_t point;
+  std::int64_t cell;
+  int region;
+  int regions;
+};
+
+/// The regions of the cells around one point, by union-find over positions
+/// in the point's (ascending) cell list.
+class PointRegions
+{
+public:
+  /// Labels the cells around `point`; returns the number of regions.
+  template<typename Joins>
+  int Label(const PolygonTopology& topology,
+    std::int64_t point,
+    const std::uint8_t* degenerate,
+    const Joins& joins)
+  {
+    const Span<const std::int64_t> corners = topology.PointCorners(static_cast<std::size_t>(point));
+    this->Cells.clear();
+    for (const std::int64_t k : corners)
+    {
+      const std::int64_t cell = topology.CornerCell(k);
+      if (this->Cells.empty() || this->Cells.back() != cell)
+      {
+        this->Cells.push_back(cell);
+      }
+    }
+    const std::size_t count = this->Cells.size();
+    if (count <= 1)
+    {
+      return 1;
+    }
+    this->Parent.resize(count);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      this->Parent[i] = static_cast<int>(i);
+    }
+    // The edges through the point at each corner: out (corner k) and in (the
+    // previous corner); a smooth manifold edge joins its two cells.
+    std::size_t at = 0;
+    for (const std::int64_t k : corners)
+    {
+      const std::int64_t cell = topology.CornerCell(k);
+      while (this->Cells[at] != cell)
+      {
+        ++at;
+      }
+      for (const std::int64_t h : { k, topology.PreviousCorner(k) })
+      {
+        const std::int64_t edge = topology.CornerEdge(h);
+        if (edge < 0 || !joins(static_cast<std::size_t>(edge)))
+        {
+          continue;
+        }
+        const std::int64_t other = topology.OtherCell(static_cast<std::size_t>(edge), cell);
+        const auto otherAt = static_cast<std::size_t>(
+          std::lower_bound(this->Cells.begin(), this->Cells.end(), other) - this->Cells.begin());
+        this->Union(static_cast<int>(at), static_cast<int>(otherAt));
+      }
+    }
+    // Regions numbered in order of their lowest cell; degenerate cells -1.
+    this->Label_.assign(count, -1);
+    this->Region.resize(count);
+    int regions = 0;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      if (degenerate[this->Cells[i]])
+      {
+        this->Region[i] = -1;
+        continue;
+      }
+      const int root = this->Find(static_cast<int>(i));
+      if (this->Label_[static_cast<std::size_t>(root)] < 0)
+      {
+        this->Label_[static_cast<std::size_t>(root)] = regions++;
+      }
+      this->Region[i] = this->Label_[static_cast<std::size_t>(root)];
+    }
+    return regions;
+  }
+
+  std::vector<std::int64_t> Cells; ///< the point's cells, ascending
+  std::vector<int> Region;         ///< region of each, -1 for degenerate cells
+
+private:
+  int Find(int i)
+  {
+    while (this->Parent[static_cast<std::size_t>(i)] != i)
+    {
+      int& parent = this->Parent[static_cast<std::size_t>(i)];
+      parent = this->Parent[static_cast<std::size_t>(parent)]; // path halving
+      i = parent;
+    }
+    return i;
+  }
+  void Union(int a, int b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      this->Parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  }
+
+  std::vector<int> Parent;
+  std::vector<int> Label_;
+};
+} // namespace
+
+template<typename N>
+SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  Span<const Vec3<N>> faceNormals,
+  double featureAngle,
+  unsigned threads)
+{
+  constexpr double degreesToRadians = 3.14159265358979323846 / 180.0;
+  const double cosAngle = std::cos(featureAngle * degreesToRadians);
+  const std::size_t numberOfPoints = topology.NumberOfPoints();
+  const std::size_t numberOfCells = topology.NumberOfCells();
+  const std::size_t numberOfEdges = topology.NumberOfEdges();
+  const PolygonCells& cells = topology.Cells();
+  const unsigned nThreads = ResolveThreads(threads, std::max(numberOfPoints, numberOfEdges));
+
+  // Degenerate cells, then the smooth manifold edges, in parallel.
+  std::vector<std::uint8_t> degenerate(numberOfCells);
+  ParallelRanges(numberOfCells,
+    nThreads,
+    [&](unsigned, std::size_t begin, std::size_t end)
+    {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        const Vec3<N>& n = faceNormals[c];
+        degenerate[c] = n.x == N(0) && n.y == N(0) && n.z == N(0);
+      }
+    });
+  std::vector<std::uint8_t> smooth(numberOfEdges);
+  ParallelRanges(numberOfEdges,
+    nThreads,
+    [&](unsigned, std::size_t begin, std::size_t end)
+    {
+      for (std::size_t e = begin; e < end; ++e)
+      {
+        bool joins = false;
+        if (topology.EdgeCellCount(e) == 2)
+        {
+          const std::int64_t a = topology.CornerCell(topology.EdgeCorners(e)[0]);
+          const std::int64_t b = topology.OtherCell(e, a);
+          joins = !degenerate[static_cast<std::size_t>(a)] &&
+            !degenerate[static_cast<std::size_t>(b)] &&
+            glm::dot(glm::dvec3(faceNormals[static_cast<std::size_t>(a)]),
+              glm::dvec3(faceNormals[static_cast<std::size_t>(b)])) > cosAngle;
+        }
+        smooth[e] = joins;
+      }
+    });
+
+  // Regions around each point, over point ranges; each range's entries are
+  // in ascending point order, so their concatenation is the serial order.
+  std::vector<std::vector<SplitEntry>> entries(nThreads);
+  std::vector<std::size_t> added(nThreads, 0);
+  ParallelRanges(numberOfPoints,
+    nThreads,
+    [&](unsigned t, std::size_t begin, std::size_t end)
+    {
+      PointRegions regions;
+      const auto joins = [&smooth](std::size_t e) { return smooth[e] != 0; };
+      for (std::size_t p = begin; p < end; ++p)
+      {
+        const auto point = static_cast<std::int64_t>(p);
+        const int count = regions.Label(topology, point, degenerate.data(), joins);
+        if (count <= 1)
+        {
+          continue;
+        }
+        added[t] += static_cast<std::size_t>(count - 1);
+        for (std::size_t i = 0; i < regions.Cells.size(); ++i)
+        {
+          // Degenerate cells (region -1) keep the point, as region 0 does.
+          if (regions.Region[i] > 0)
+          {
+            entries[t].push_back({ point, regions.Cells[i], regions.Region[i], count });
+          }
+        }
+      }
+    });
+
+  SharpEdgeSplit split;
+  for (const std::size_t a : added)
+  {
+    split.addedPoints += a;
+  }
+  if (split.addedPoints == 0)
+  {
+    return split;
+  }
+
+  // New ids: the duplicates of point p follow those of p - 1, one per region
+  // beyond the first, as vtkPolyDataNormals numbers them. Each range writes
+  // its own points' duplicates and their corners (the input connectivity is
+  // only read, so ranges never read what another writes).
+  split.connectivity.resize(connectivity.size());
+  split.originalPoint.resize(numberOfPoints + split.addedPoints);
+  std::vector<std::size_t> base(nThreads + 1, numberOfPoints);
+  for (unsigned t = 0; t < nThreads; ++t)
+  {
+    base[t + 1] = base[t] + added[t];
+  }
+  ParallelRanges(numberOfCells,
+    nThreads,
+    [&](unsigned, std::size_t begin, std::size_t end)
+    {
+      if (begin < end)
+      {
+        std::copy(connectivity.begin() + cells.offsets[begin],
+          connectivity.begin() + cells.offsets[end],
+          split.connectivity.begin() + cells.offsets[begin]);
+      }
+    });
+  ParallelRanges(numberOfPoints,
+    nThreads,
+    [&](unsigned, std::size_t begin, std::size_t end)
+    {
+      for (std::size_t p = begin; p < end; ++p)
+      {
+        split.originalPoint[p] = static_cast<std::int64_t>(p);
+      }
+    });
+  RunThreads(nThreads,
+    [&](unsigned t)
+    {
+      std::int64_t current = -1;
+      auto next = static_cast<std::int64_t>(base[t]);
+      std::int64_t first = 0; // id of the current point's region 1
+      for (const SplitEntry& e : entries[t])
+      {
+        if (e.point != current)
+        {
+          current = e.point;
+          first = next;
+          std::fill(split.originalPoint.begin() + first,
+            split.originalPoint.begin() + first + (e.regions - 1),
+            e.point);
+          next += e.regions - 1;
+        }
+        const std::int64_t replacement = first + e.region - 1;
+        for (std::int64_t k = cells.offsets[static_cast<std::size_t>(e.cell)];
+             k < cells.offsets[static_cast<std::size_t>(e.cell) + 1];
+             ++k)
+        {
+          if (connectivity[static_cast<std::size_t>(k)] == e.point)
+          {
+            split.connectivity[static_cast<std::size_t>(k)] = replacement;
+          }
+        }
+      }
+    });
+  return split;
+}
+
+template SharpEdgeSplit SplitSharpEdges<float>(const PolygonTopology&,
+  Span<const std::int64_t>,
+  Span<const Vec3<float>>,
+  double,
+  unsigned);
+template SharpEdgeSplit SplitSharpEdges<double>(const PolygonTopology&,
+  Span<const std::int64_t>,
+  Span<const Vec3<double>>,
+  double,
+  unsigned);
+
+} // namespace li
