@@ -6,6 +6,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -149,6 +150,9 @@ vtkSmartPointer<vtkDataArray> ArrayRecycler::NewArray(int dataType,
       break;
     case VTK_UNSIGNED_CHAR:
       a = NewAlignedArray<vtkUnsignedCharArray>(components, tuples);
+      break;
+    case VTK_TYPE_INT64:
+      a = NewAlignedArray<vtkTypeInt64Array>(components, tuples);
       break;
     default:
       a = NewAlignedArray<vtkFloatArray>(components, tuples);

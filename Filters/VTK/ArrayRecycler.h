@@ -59,8 +59,9 @@ public:
 
   /**
    * A new array as Take hands out, not kept for reuse: 64-byte aligned (2 MiB
-   * aligned with transparent huge pages from 2 MiB up, on Linux). Null when
-   * the memory cannot be allocated.
+   * aligned with transparent huge pages from 2 MiB up, on Linux). dataType
+   * may also be VTK_TYPE_INT64 (vtkTypeInt64Array, e.g. cell connectivity).
+   * Null when the memory cannot be allocated.
    */
   static vtkSmartPointer<vtkDataArray> NewArray(int dataType,
     const char* name,

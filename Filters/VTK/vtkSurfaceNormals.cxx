@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSurfaceNormals.h"
 
+#include "ArrayRecycler.h"
 #include "NormalsOutput.h"
 
 #include "vtkCellArray.h"
@@ -24,6 +25,7 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "li/Memory.h"
 #include "li/MeshTopology.h"
 #include "li/Orientation.h"
 #include "li/Parallel.h"
@@ -69,12 +71,20 @@ li::PolygonCells ViewCells(vtkCellArray* array,
   return { offsets, connectivity };
 }
 
-/// A new 64-bit id array holding a copy of `values`.
-vtkSmartPointer<vtkTypeInt64Array> NewIdArray(li::Span<const std::int64_t> values)
+/// A new 64-bit id array holding a copy of `values` (huge pages from 2 MiB).
+vtkSmartPointer<vtkDataArray> NewIdArray(li::Span<const std::int64_t> values, unsigned threads)
 {
-  auto array = vtkSmartPointer<vtkTypeInt64Array>::New();
-  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  vtkSmartPointer<vtkDataArray> array = li::vtk::detail::ArrayRecycler::NewArray(
+    VTK_TYPE_INT64, nullptr, 1, static_cast<vtkIdType>(values.size()));
+  if (!array)
+  {
+    return nullptr;
+  }
+  auto* out = static_cast<std::int64_t*>(array->GetVoidPointer(0));
+  li::ParallelRanges(values.size(),
+    threads,
+    [&](unsigned, std::size_t begin, std::size_t end)
+    { std::copy(values.begin() + begin, values.begin() + end, out + begin); });
   return array;
 }
 
@@ -95,14 +105,12 @@ li::Span<const T> AsConst(li::Span<T> span)
   return { span.data(), span.size() };
 }
 
+/// A new xyz array of n tuples (huge pages from 2 MiB: its first touch is cheap).
 template<typename T>
 vtkSmartPointer<vtkDataArray> NewVectors(vtkIdType n, const char* name)
 {
-  auto array = vtkSmartPointer<ArrayOf<T>>::New();
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(n);
-  array->SetName(name);
-  return array;
+  return li::vtk::detail::ArrayRecycler::NewArray(
+    std::is_same<T, float>::value ? VTK_FLOAT : VTK_DOUBLE, name, 3, n);
 }
 
 vtkSmartPointer<vtkUnsignedCharArray> NewMask(vtkIdType n)
@@ -168,7 +176,7 @@ vtkSmartPointer<vtkPoints> FloatOrDoublePoints(vtkPolyData* input)
  */
 void GatherPointData(vtkPointData* in,
   vtkPointData* out,
-  const std::vector<std::int64_t>& originalPoint,
+  const li::Buffer<std::int64_t>& originalPoint,
   unsigned threads)
 {
   const auto n = static_cast<vtkIdType>(originalPoint.size());
@@ -339,8 +347,9 @@ struct BlockResult
   vtkSmartPointer<vtkDataArray> pointNormals;
   vtkSmartPointer<vtkUnsignedCharArray> cellMask;
   vtkSmartPointer<vtkUnsignedCharArray> pointMask;
-  std::vector<std::int64_t> originalPoint; ///< split point -> input point, empty if none
+  li::Buffer<std::int64_t> originalPoint; ///< split point -> input point, empty if none
   std::size_t reversedCells = 0;
+  bool outOfMemory = false; ///< an output array could not be allocated
   li::NormalsStatistics faceStatistics;
   li::NormalsStatistics pointStatistics;
 };
@@ -358,7 +367,7 @@ public:
     vtkPolyData* input,
     vtkPoints* points,
     li::NormalsWorkspace& workspace,
-    std::vector<std::int64_t>& scratch,
+    li::Buffer<std::int64_t>& scratch,
     const std::function<bool(double)>& progress)
     : S(settings)
     , Cache(cache)
@@ -393,7 +402,7 @@ public:
       return false;
     }
     li::Span<const li::Vec3<N>> faceNormals = this->PolygonNormals(oriented, wantSplit, result);
-    if (!this->Progress(0.45))
+    if (result.outOfMemory || !this->Progress(0.45))
     {
       return false;
     }
@@ -415,12 +424,18 @@ public:
       }
     }
     result.polys = this->OutputPolys(outCells);
+    if (!result.polys)
+    {
+      result.outOfMemory = true;
+      return false;
+    }
     if (!this->Progress(0.6))
     {
       return false;
     }
     this->PointNormals(finalPoints, outCells, result);
-    return true;
+    result.outOfMemory = result.outOfMemory || (this->S.pointNormals && !result.pointNormals);
+    return !result.outOfMemory;
   }
 
 private:
@@ -478,6 +493,7 @@ private:
     li::PolygonCells oriented = c.cells;
     if (result.reversedCells > 0)
     {
+      this->Oriented.resize(c.cells.connectivity.size());
       li::ReverseCells(c.cells, reversed, this->Oriented, this->S.threads);
       oriented.connectivity = this->Oriented;
     }
@@ -494,6 +510,11 @@ private:
     if (this->S.cellNormals)
     {
       result.cellNormals = NewVectors<N>(this->FirstPoly + numPolys, "Normals");
+      if (!result.cellNormals)
+      {
+        result.outOfMemory = true;
+        return {};
+      }
       li::Span<li::Vec3<N>> all = Vectors<N>(result.cellNormals);
       std::fill(all.begin(), all.begin() + this->FirstPoly, li::Vec3<N>(N(0)));
       normals = { all.data() + this->FirstPoly, static_cast<std::size_t>(numPolys) };
@@ -524,7 +545,7 @@ private:
   }
 
   /// The coordinates of the split points.
-  li::Span<const li::Vec3<P>> GatherPoints(const std::vector<std::int64_t>& originalPoint,
+  li::Span<const li::Vec3<P>> GatherPoints(const li::Buffer<std::int64_t>& originalPoint,
     BlockResult& result)
   {
     result.points = vtkSmartPointer<vtkPoints>::New();
@@ -561,10 +582,15 @@ private:
     }
     else
     {
-      offsets = NewIdArray(outCells.offsets);
+      offsets = NewIdArray(outCells.offsets, this->S.threads);
+    }
+    vtkSmartPointer<vtkDataArray> connectivity = NewIdArray(outCells.connectivity, this->S.threads);
+    if (!offsets || !connectivity)
+    {
+      return nullptr;
     }
     auto polys = vtkSmartPointer<vtkCellArray>::New();
-    polys->SetData(offsets, NewIdArray(outCells.connectivity));
+    polys->SetData(offsets, connectivity);
     return polys;
   }
 
@@ -578,6 +604,10 @@ private:
     }
     const auto n = static_cast<vtkIdType>(points.size());
     result.pointNormals = NewVectors<N>(n, "Normals");
+    if (!result.pointNormals)
+    {
+      return;
+    }
     li::Span<std::uint8_t> pointValid;
     if (this->S.reportInvalid)
     {
@@ -599,11 +629,11 @@ private:
   vtkPolyData* Input;
   vtkPoints* InputPoints;
   li::NormalsWorkspace& Workspace;
-  std::vector<std::int64_t>& Oriented;
+  li::Buffer<std::int64_t>& Oriented;
   const std::function<bool(double)>& Progress;
   li::Span<const li::Vec3<P>> Points;
   vtkIdType FirstPoly = 0;
-  std::vector<li::Vec3<N>> OwnFaceNormals;
+  li::Buffer<li::Vec3<N>> OwnFaceNormals;
 };
 } // namespace
 
@@ -611,7 +641,7 @@ struct vtkSurfaceNormals::Internals
 {
   li::NormalsWorkspace Workspace;
   std::vector<BlockTopology> Blocks;
-  std::vector<std::int64_t> Oriented; ///< scratch: the oriented connectivity
+  li::Buffer<std::int64_t> Oriented; ///< scratch: the oriented connectivity
 };
 
 vtkStandardNewMacro(vtkSurfaceNormals);
@@ -785,6 +815,18 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
       << " lines): there is no surface to take normals of; every \"Normals\" tuple is (0, 0, 0).");
   }
 
+  const bool wantTopology = numOutPolys > 0 &&
+    ((this->Splitting && this->ComputePointNormals) || this->Consistency ||
+      this->AutoOrientNormals);
+  if (wantTopology && !li::PolygonTopology::Fits(static_cast<std::size_t>(numPoints), cache.cells))
+  {
+    vtkErrorMacro("The mesh has " << numPoints << " points and " << cache.cells.connectivity.size()
+                                  << " polygon corners: Splitting, Consistency and "
+                                     "AutoOrientNormals handle fewer than 2^30 of each. Turn "
+                                     "them off for this mesh.");
+    return false;
+  }
+
   // --- Stages: orientation, polygon normals, splitting, point normals
   Settings settings;
   settings.weighting = Weighting(this->WeightingMode);
@@ -821,6 +863,12 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   };
   const bool ok = doublePoints ? (doubleNormals ? run(double{}, double{}) : run(double{}, float{}))
                                : (doubleNormals ? run(float{}, double{}) : run(float{}, float{}));
+  if (result.outOfMemory)
+  {
+    vtkErrorMacro("Out of memory: an output array of " << numPoints << " points or " << numOutCells
+                                                       << " cells failed.");
+    return false;
+  }
   if (!ok)
   {
     return true; // aborted: the output stays empty

@@ -477,7 +477,7 @@ TEST(MeshTopology, SplitSharpEdgesSeparatesFinsAndDegenerateCells)
   // The degenerate cell keeps point 1 and adds none.
   EXPECT_EQ(split.originalPoint.size(), 6u + 2u + 2u);
   const Ids expected = { 0, 1, 2, 8, 6, 3, 7, 9, 4, 1, 5, 5 };
-  EXPECT_EQ(split.connectivity, expected);
+  EXPECT_EQ(Ids(split.connectivity.begin(), split.connectivity.end()), expected);
   // With no fin, two coplanar triangles share their points at any angle.
   Mesh flat;
   flat.points = m.points;
@@ -559,8 +559,8 @@ TEST(MeshTopology, SplitSharpEdgesCountsOnASubdividedCubeForAnyThreadCount)
   {
     const li::SharpEdgeSplit parallel =
       li::SplitSharpEdges<double>(topology, m.connectivity, normals, 30.0, threads);
-    EXPECT_EQ(parallel.originalPoint, serial.originalPoint) << "threads " << threads;
-    EXPECT_EQ(parallel.connectivity, serial.connectivity) << "threads " << threads;
+    EXPECT_TRUE(parallel.originalPoint == serial.originalPoint) << "threads " << threads;
+    EXPECT_TRUE(parallel.connectivity == serial.connectivity) << "threads " << threads;
   }
   // After splitting, every cell's points lie on its own face plane only:
   // no point is shared by two cells of different normals.
@@ -720,8 +720,12 @@ TEST(MeshTopology, EdgeStructureMatchesTheReferenceOnStressMeshes)
         ASSERT_EQ(mineSplit.addedPoints, added) << context << ", angle " << angle;
         if (added > 0)
         {
-          EXPECT_EQ(mineSplit.connectivity, theirSplit.connectivity) << context;
-          EXPECT_EQ(mineSplit.originalPoint, theirSplit.originalPoint) << context;
+          EXPECT_EQ(Ids(mineSplit.connectivity.begin(), mineSplit.connectivity.end()),
+            theirSplit.connectivity)
+            << context;
+          EXPECT_EQ(Ids(mineSplit.originalPoint.begin(), mineSplit.originalPoint.end()),
+            theirSplit.originalPoint)
+            << context;
         }
         else
         {

@@ -4,44 +4,84 @@
 #include "li/Parallel.h"
 
 #include <algorithm>
-#include <utility>
+#include <limits>
 
 namespace li
 {
 
 namespace
 {
-/// A half-edge seen from the smaller point of its edge: the larger point and
-/// the half-edge. Sorting by (other, halfEdge) groups a point's edges.
-struct Spoke
-{
-  std::int64_t other;
-  std::int64_t halfEdge;
-  bool operator<(const Spoke& s) const noexcept
-  {
-    return this->other < s.other || (this->other == s.other && this->halfEdge < s.halfEdge);
-  }
-};
+constexpr std::uint64_t kLow32 = 0xffffffffull;
 
-void SortSpokes(std::vector<Spoke>& spokes)
+/// Sorts a bucket of spokes (a handful, unless the point is a hub).
+void SortBucket(std::uint64_t* begin, std::uint64_t* end)
 {
-  // A point has a handful of spokes: insertion sort, unless it is a hub.
-  const std::size_t n = spokes.size();
-  if (n > 32)
+  if (end - begin > 32)
   {
-    std::sort(spokes.begin(), spokes.end());
+    std::sort(begin, end);
     return;
   }
-  for (std::size_t i = 1; i < n; ++i)
+  for (std::uint64_t* i = begin + 1; i < end; ++i)
   {
-    const Spoke s = spokes[i];
-    std::size_t j = i;
-    for (; j > 0 && s < spokes[j - 1]; --j)
+    const std::uint64_t v = *i;
+    std::uint64_t* j = i;
+    for (; j > begin && v < *(j - 1); --j)
     {
-      spokes[j] = spokes[j - 1];
+      *j = *(j - 1);
     }
-    spokes[j] = s;
+    *j = v;
   }
+}
+
+/**
+ * A counting sort of items into buckets, in parallel and in item order
+ * within each bucket: thread t counts its item range into its own row of
+ * `counts` (threads x buckets), the rows are turned into write positions
+ * (bucket-major, then thread), and each thread scatters its range again.
+ * bucketOf(item, emit) calls emit(bucket, value) for each value the item
+ * puts into a bucket. Returns the bucket offsets (buckets + 1 entries).
+ */
+template<typename Value, typename ForEach>
+void BucketSort(std::size_t items,
+  std::size_t buckets,
+  unsigned threads,
+  const ForEach& forEach,
+  Buffer<TopologyIndex>& counts,
+  Buffer<TopologyIndex>& offsets,
+  Buffer<Value>& values)
+{
+  counts.assign(static_cast<std::size_t>(threads) * buckets, 0);
+  ParallelRanges(items,
+    threads,
+    [&](unsigned t, std::size_t begin, std::size_t end)
+    {
+      TopologyIndex* row = counts.data() + static_cast<std::size_t>(t) * buckets;
+      forEach(begin, end, [row](std::size_t bucket, Value) { ++row[bucket]; });
+    });
+  offsets.resize(buckets + 1);
+  TopologyIndex running = 0;
+  for (std::size_t b = 0; b < buckets; ++b)
+  {
+    offsets[b] = running;
+    for (unsigned t = 0; t < threads; ++t)
+    {
+      TopologyIndex& c = counts[static_cast<std::size_t>(t) * buckets + b];
+      const TopologyIndex n = c;
+      c = running;
+      running += n;
+    }
+  }
+  offsets[buckets] = running;
+  values.resize(static_cast<std::size_t>(running));
+  ParallelRanges(items,
+    threads,
+    [&](unsigned t, std::size_t begin, std::size_t end)
+    {
+      TopologyIndex* position = counts.data() + static_cast<std::size_t>(t) * buckets;
+      Value* out = values.data();
+      forEach(
+        begin, end, [position, out](std::size_t bucket, Value v) { out[position[bucket]++] = v; });
+    });
 }
 } // namespace
 
@@ -52,8 +92,19 @@ PolygonTopology::PolygonTopology(std::size_t numberOfPoints,
   this->Build(numberOfPoints, cells, threads);
 }
 
-void PolygonTopology::Build(std::size_t numberOfPoints, const PolygonCells& cells, unsigned threads)
+bool PolygonTopology::Fits(std::size_t numberOfPoints, const PolygonCells& cells) noexcept
 {
+  constexpr auto limit = static_cast<std::size_t>(std::numeric_limits<TopologyIndex>::max() / 2);
+  return numberOfPoints < limit && cells.connectivity.size() < limit && cells.Size() < limit;
+}
+
+bool PolygonTopology::Build(std::size_t numberOfPoints, const PolygonCells& cells, unsigned threads)
+{
+  if (!Fits(numberOfPoints, cells))
+  {
+    this->Build(0, PolygonCells{}, 1);
+    return false;
+  }
   this->CellArray = cells;
   this->NumPoints = numberOfPoints;
   const std::size_t numberOfCells = cells.Size();
@@ -66,162 +117,195 @@ void PolygonTopology::Build(std::size_t numberOfPoints, const PolygonCells& cell
   const auto inRange = [numberOfPoints](std::int64_t id)
   { return static_cast<std::uint64_t>(id) < numberOfPoints; };
 
-  // Corner -> cell; every half-edge starts without an edge.
-  this->CornerCells.resize(numberOfCorners);
+  // Triangles only? Then a corner's cell and neighbours are arithmetic.
+  {
+    std::vector<std::uint8_t> triangles(nThreads, 1);
+    ParallelRanges(numberOfCells,
+      nThreads,
+      [&](unsigned t, std::size_t begin, std::size_t end)
+      {
+        for (std::size_t c = begin; c < end && triangles[t]; ++c)
+        {
+          triangles[t] = off[c + 1] == 3 * static_cast<std::int64_t>(c + 1);
+        }
+      });
+    this->Triangles =
+      std::all_of(triangles.begin(), triangles.end(), [](std::uint8_t t) { return t != 0; });
+  }
+  // Corner -> cell (polygons); every half-edge starts without an edge or twin.
+  this->CornerCells.resize(this->Triangles ? 0 : numberOfCorners);
   this->CornerEdges.resize(numberOfCorners);
+  this->Twins.resize(numberOfCorners);
   ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
     {
-      for (std::size_t c = begin; c < end; ++c)
+      if (begin == end)
       {
-        std::fill(this->CornerCells.begin() + off[c],
-          this->CornerCells.begin() + off[c + 1],
-          static_cast<std::int64_t>(c));
-        std::fill(this->CornerEdges.begin() + off[c],
-          this->CornerEdges.begin() + off[c + 1],
-          std::int64_t(-1));
+        return;
       }
+      if (!this->Triangles)
+      {
+        for (std::size_t c = begin; c < end; ++c)
+        {
+          std::fill(this->CornerCells.begin() + off[c],
+            this->CornerCells.begin() + off[c + 1],
+            static_cast<TopologyIndex>(c));
+        }
+      }
+      std::fill(this->CornerEdges.begin() + off[begin],
+        this->CornerEdges.begin() + off[end],
+        TopologyIndex(-1));
+      std::fill(
+        this->Twins.begin() + off[begin], this->Twins.begin() + off[end], TopologyIndex(-1));
     });
 
-  // Corners by point: a counting sort, so each point's corners ascend.
-  std::vector<std::int64_t>& start = this->PointCornerOffsets;
-  start.assign(numberOfPoints + 1, 0);
-  for (std::size_t k = 0; k < numberOfCorners; ++k)
-  {
-    if (inRange(conn[k]))
+  // Corners by point, in cell order: each point's corners ascend.
+  BucketSort<TopologyIndex>(
+    numberOfCells,
+    numberOfPoints,
+    nThreads,
+    [&](std::size_t begin, std::size_t end, const auto& emit)
     {
-      ++start[static_cast<std::size_t>(conn[k]) + 1];
-    }
-  }
-  for (std::size_t p = 0; p < numberOfPoints; ++p)
-  {
-    start[p + 1] += start[p];
-  }
-  this->Corners.resize(static_cast<std::size_t>(start[numberOfPoints]));
-  {
-    // Fill positions: start[p] is advanced as corners arrive, then restored.
-    for (std::size_t k = 0; k < numberOfCorners; ++k)
-    {
-      if (inRange(conn[k]))
+      if (begin >= end)
       {
-        this->Corners[static_cast<std::size_t>(start[static_cast<std::size_t>(conn[k])]++)] =
-          static_cast<std::int64_t>(k);
+        return;
       }
-    }
-    for (std::size_t p = numberOfPoints; p > 0; --p)
-    {
-      start[p] = start[p - 1];
-    }
-    start[0] = 0;
-  }
+      for (std::int64_t k = off[begin]; k < off[end]; ++k)
+      {
+        if (inRange(conn[k]))
+        {
+          emit(static_cast<std::size_t>(conn[k]), static_cast<TopologyIndex>(k));
+        }
+      }
+    },
+    this->Counts,
+    this->PointCornerOffsets,
+    this->Corners);
 
-  // Edges: each point p groups its spokes to larger points q, over point
-  // ranges; range r's edges are numbered after those of ranges < r.
-  const unsigned nRanges = numberOfPoints == 0 ? 1 : nThreads;
-  this->Ranges.resize(std::max<std::size_t>(this->Ranges.size(), nRanges));
-  ParallelRanges(numberOfPoints,
-    nRanges,
-    [&](unsigned r, std::size_t begin, std::size_t end)
+  // Half-edges by their smaller point, in cell order, as spokes
+  // (larger point, half-edge, starts at the larger point).
+  Buffer<TopologyIndex>& spokeOffsets = this->SpokeOffsets;
+  BucketSort<std::uint64_t>(
+    numberOfCells,
+    numberOfPoints,
+    nThreads,
+    [&](std::size_t begin, std::size_t end, const auto& emit)
     {
-      RangeEdges& out = this->Ranges[r];
-      out.offsets.clear();
-      out.halfEdges.clear();
-      out.flags.clear();
-      std::vector<Spoke> spokes;
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        const std::int64_t first = off[c];
+        const std::int64_t last = off[c + 1] - 1;
+        for (std::int64_t k = first; k <= last; ++k)
+        {
+          const std::int64_t a = conn[k];
+          const std::int64_t b = conn[k < last ? k + 1 : first];
+          if (a == b || !inRange(a) || !inRange(b))
+          {
+            continue;
+          }
+          const bool fromLarger = a > b;
+          const auto larger = static_cast<std::uint64_t>(fromLarger ? a : b);
+          emit(static_cast<std::size_t>(fromLarger ? b : a),
+            (larger << 32) | (static_cast<std::uint64_t>(k) << 1) | (fromLarger ? 1u : 0u));
+        }
+      }
+    },
+    this->Counts,
+    spokeOffsets,
+    this->Spokes);
+
+  // Edges: each bucket sorted by larger point and grouped; edges are numbered
+  // in bucket order, so a first pass counts each range's edges.
+  const std::size_t numberOfSpokes = this->Spokes.size();
+  this->EdgeHalfEdges.resize(numberOfSpokes);
+  std::vector<std::size_t> rangeEdges(nThreads + 1, 0);
+  std::vector<std::size_t> rangeNonManifold(nThreads, 0);
+  std::vector<std::size_t> rangeIrregular(nThreads, 0);
+  ParallelRanges(numberOfPoints,
+    nThreads,
+    [&](unsigned t, std::size_t begin, std::size_t end)
+    {
+      std::size_t edges = 0;
       for (std::size_t p = begin; p < end; ++p)
       {
-        const auto point = static_cast<std::int64_t>(p);
-        spokes.clear();
-        for (std::int64_t i = start[p]; i < start[p + 1]; ++i)
+        std::uint64_t* first = this->Spokes.data() + spokeOffsets[p];
+        std::uint64_t* last = this->Spokes.data() + spokeOffsets[p + 1];
+        SortBucket(first, last);
+        for (std::uint64_t* s = first; s < last; ++s)
         {
-          const std::int64_t k = this->Corners[static_cast<std::size_t>(i)];
-          const std::int64_t next = conn[this->NextCorner(k)];
-          if (next > point && inRange(next))
-          {
-            spokes.push_back({ next, k }); // k runs p -> next
-          }
-          const std::int64_t previousCorner = this->PreviousCorner(k);
-          const std::int64_t previous = conn[previousCorner];
-          if (previous > point && inRange(previous))
-          {
-            spokes.push_back({ previous, previousCorner }); // runs previous -> p
-          }
+          edges += s == first || (*s >> 32) != (*(s - 1) >> 32);
         }
-        SortSpokes(spokes);
-        for (std::size_t i = 0; i < spokes.size();)
+      }
+      rangeEdges[t + 1] = edges;
+    });
+  for (unsigned t = 0; t < nThreads; ++t)
+  {
+    rangeEdges[t + 1] += rangeEdges[t];
+  }
+  const std::size_t numberOfEdges = rangeEdges[nThreads];
+  this->EdgeOffsets.resize(numberOfEdges + 1);
+  this->EdgeFlags.resize(numberOfEdges);
+  this->EdgeOffsets[numberOfEdges] = static_cast<TopologyIndex>(numberOfSpokes);
+  ParallelRanges(numberOfPoints,
+    nThreads,
+    [&](unsigned t, std::size_t begin, std::size_t end)
+    {
+      auto edge = static_cast<TopologyIndex>(rangeEdges[t]);
+      for (std::size_t p = begin; p < end; ++p)
+      {
+        const auto bucketEnd = static_cast<std::size_t>(spokeOffsets[p + 1]);
+        for (auto i = static_cast<std::size_t>(spokeOffsets[p]); i < bucketEnd;)
         {
+          const std::uint64_t larger = this->Spokes[i] >> 32;
           std::size_t j = i;
-          std::uint8_t cellCount = 0;
+          int cellCount = 0;
           std::int64_t lastCell = -1;
-          const auto edge = static_cast<std::int64_t>(out.flags.size());
-          out.offsets.push_back(static_cast<std::int64_t>(out.halfEdges.size()));
-          for (; j < spokes.size() && spokes[j].other == spokes[i].other; ++j)
+          for (; j < bucketEnd && (this->Spokes[j] >> 32) == larger; ++j)
           {
-            const std::int64_t h = spokes[j].halfEdge;
-            out.halfEdges.push_back(h);
+            const auto h = static_cast<TopologyIndex>((this->Spokes[j] & kLow32) >> 1);
+            this->EdgeHalfEdges[j] = h;
             this->CornerEdges[static_cast<std::size_t>(h)] = edge;
-            const std::int64_t cell = this->CornerCells[static_cast<std::size_t>(h)];
+            const std::int64_t cell = this->CornerCell(h);
             if (cell != lastCell)
             {
               lastCell = cell;
-              cellCount = static_cast<std::uint8_t>(std::min(cellCount + 1, 3));
+              cellCount = std::min(cellCount + 1, 3);
             }
           }
-          const bool irregular = static_cast<std::size_t>(j - i) != cellCount;
-          out.flags.push_back(static_cast<std::uint8_t>(cellCount | (irregular ? 4 : 0)));
+          const bool irregular = j - i != static_cast<std::size_t>(cellCount);
+          this->EdgeOffsets[static_cast<std::size_t>(edge)] = static_cast<TopologyIndex>(i);
+          this->EdgeFlags[static_cast<std::size_t>(edge)] =
+            static_cast<std::uint8_t>(cellCount | (irregular ? 4 : 0));
+          rangeNonManifold[t] += cellCount == 3;
+          rangeIrregular[t] += irregular;
+          if (cellCount == 2 && !irregular)
+          {
+            // Twins; -2 - t marks a twin that runs the same way.
+            const TopologyIndex h0 = this->EdgeHalfEdges[i];
+            const TopologyIndex h1 = this->EdgeHalfEdges[i + 1];
+            const bool agree = (this->Spokes[i] & 1) != (this->Spokes[i + 1] & 1);
+            this->Twins[static_cast<std::size_t>(h0)] = agree ? h1 : -2 - h1;
+            this->Twins[static_cast<std::size_t>(h1)] = agree ? h0 : -2 - h0;
+          }
+          ++edge;
           i = j;
         }
       }
     });
-
-  // Number the ranges' edges globally.
-  std::vector<std::int64_t> edgeBase(nRanges + 1, 0);
-  std::vector<std::int64_t> halfEdgeBase(nRanges + 1, 0);
-  for (unsigned r = 0; r < nRanges; ++r)
+  this->NonManifoldEdges = 0;
+  this->IrregularEdges = 0;
+  for (unsigned t = 0; t < nThreads; ++t)
   {
-    edgeBase[r + 1] = edgeBase[r] + static_cast<std::int64_t>(this->Ranges[r].flags.size());
-    halfEdgeBase[r + 1] =
-      halfEdgeBase[r] + static_cast<std::int64_t>(this->Ranges[r].halfEdges.size());
+    this->NonManifoldEdges += rangeNonManifold[t];
+    this->IrregularEdges += rangeIrregular[t];
   }
-  const auto numberOfEdges = static_cast<std::size_t>(edgeBase[nRanges]);
-  if (nRanges == 1)
-  {
-    std::swap(this->EdgeOffsets, this->Ranges[0].offsets);
-    std::swap(this->EdgeHalfEdges, this->Ranges[0].halfEdges);
-    std::swap(this->EdgeFlags, this->Ranges[0].flags);
-    this->EdgeOffsets.push_back(static_cast<std::int64_t>(this->EdgeHalfEdges.size()));
-    return;
-  }
-  this->EdgeOffsets.resize(numberOfEdges + 1);
-  this->EdgeHalfEdges.resize(static_cast<std::size_t>(halfEdgeBase[nRanges]));
-  this->EdgeFlags.resize(numberOfEdges);
-  this->EdgeOffsets[numberOfEdges] = halfEdgeBase[nRanges];
-  RunThreads(nRanges,
-    [&](unsigned r)
-    {
-      const RangeEdges& in = this->Ranges[r];
-      const std::int64_t eBase = edgeBase[r];
-      const std::int64_t hBase = halfEdgeBase[r];
-      for (std::size_t e = 0; e < in.flags.size(); ++e)
-      {
-        this->EdgeOffsets[static_cast<std::size_t>(eBase) + e] = hBase + in.offsets[e];
-      }
-      std::copy(in.flags.begin(), in.flags.end(), this->EdgeFlags.begin() + eBase);
-      std::copy(in.halfEdges.begin(), in.halfEdges.end(), this->EdgeHalfEdges.begin() + hBase);
-      if (eBase != 0)
-      {
-        for (const std::int64_t h : in.halfEdges)
-        {
-          this->CornerEdges[static_cast<std::size_t>(h)] += eBase;
-        }
-      }
-    });
+  return true;
 }
 
 std::int64_t PolygonTopology::OtherCell(std::size_t edge, std::int64_t cell) const noexcept
 {
-  for (const std::int64_t h : this->EdgeCorners(edge))
+  for (const TopologyIndex h : this->EdgeCorners(edge))
   {
     const std::int64_t c = this->CornerCell(h);
     if (c != cell)
@@ -246,7 +330,7 @@ void PolygonTopology::EdgeNeighbors(std::int64_t cell,
   // The edge: a half-edge a -> b or b -> a at one of a's corners.
   const std::int64_t* conn = this->CellArray.connectivity.data();
   std::int64_t edge = -1;
-  for (const std::int64_t k : this->PointCorners(static_cast<std::size_t>(a)))
+  for (const TopologyIndex k : this->PointCorners(static_cast<std::size_t>(a)))
   {
     if (conn[this->NextCorner(k)] == b)
     {
@@ -264,7 +348,7 @@ void PolygonTopology::EdgeNeighbors(std::int64_t cell,
   {
     return;
   }
-  for (const std::int64_t h : this->EdgeCorners(static_cast<std::size_t>(edge)))
+  for (const TopologyIndex h : this->EdgeCorners(static_cast<std::size_t>(edge)))
   {
     const std::int64_t c = this->CornerCell(h);
     if (c != cell && (neighbors.empty() || neighbors.back() != c))

@@ -20,17 +20,21 @@
  * - Reversing a cell reverses its whole point list (p0 p1 ... pn-1 becomes
  *   pn-1 ... p1 p0), as vtkPolyData::ReverseCell does.
  *
- * Construction is linear in the connectivity's size: the corners are
- * bucketed by point with a counting sort; each point's half-edges to
- * higher-numbered points are then sorted by that point (a handful per point)
- * and grouped into edges. Edges are numbered by (smaller point, larger
- * point); every list is ascending, so the structure is the same for any
- * thread count. The topology depends on the cells and the number of points
- * only, never on coordinates: it can be kept while only the points move.
+ * Construction is linear in the connectivity's size and reads the cells in
+ * their order (a mesh whose neighbouring cells lie far apart in memory, as
+ * scanned meshes often do, costs scattered writes, not scattered reads):
+ * the half-edges are bucketed by their smaller point with a counting sort,
+ * each bucket (a handful of half-edges) is sorted by the larger point and
+ * grouped into edges; the corners are bucketed by point likewise. Edges are
+ * numbered by (smaller point, larger point); every list is ascending, so the
+ * structure is the same for any thread count. The topology depends on the
+ * cells and the number of points only, never on coordinates: it can be kept
+ * while only the points move.
  */
 #ifndef LI_MESH_TOPOLOGY_H
 #define LI_MESH_TOPOLOGY_H
 
+#include "li/Memory.h"
 #include "li/SurfaceNormals.h"
 #include "li/Types.h"
 
@@ -40,6 +44,11 @@
 
 namespace li
 {
+
+/// The topology's stored indices (corners, cells, points, edges): 32 bits,
+/// so a mesh may have fewer than 2^30 corners and points (357 million
+/// triangles); Build refuses larger ones.
+using TopologyIndex = std::int32_t;
 
 /// Undirected edges of a mesh by the number of cells that share them.
 struct EdgeStatistics
@@ -63,9 +72,13 @@ public:
   /**
    * (Re)builds the structure for a mesh, reusing this object's memory.
    * threads: as li::ResolveThreads (0: automatic); the structure is the
-   * same for every value.
+   * same for every value. Returns false, leaving an empty topology, when the
+   * mesh has more corners or points than TopologyIndex holds.
    */
-  void Build(std::size_t numberOfPoints, const PolygonCells& cells, unsigned threads = 1);
+  bool Build(std::size_t numberOfPoints, const PolygonCells& cells, unsigned threads = 1);
+
+  /// Whether a mesh of that size fits (see TopologyIndex).
+  static bool Fits(std::size_t numberOfPoints, const PolygonCells& cells) noexcept;
 
   std::size_t NumberOfPoints() const noexcept { return this->NumPoints; }
   std::size_t NumberOfCells() const noexcept { return this->CellArray.Size(); }
@@ -80,32 +93,41 @@ public:
     return { this->CellArray.connectivity.data() + begin, static_cast<std::size_t>(end - begin) };
   }
 
+  /// Whether every cell is a triangle (corner arithmetic needs no lookup).
+  bool AllTriangles() const noexcept { return this->Triangles; }
+
   /// The cell of corner k.
   std::int64_t CornerCell(std::int64_t k) const noexcept
   {
-    return this->CornerCells[static_cast<std::size_t>(k)];
+    return this->Triangles ? k / 3 : this->CornerCells[static_cast<std::size_t>(k)];
   }
   /// The corner after k in its cell (the end of half-edge k).
   std::int64_t NextCorner(std::int64_t k) const noexcept
   {
-    const std::int64_t end =
-      this->CellArray.offsets[static_cast<std::size_t>(this->CornerCell(k)) + 1];
-    return k + 1 < end ? k + 1
-                       : this->CellArray.offsets[static_cast<std::size_t>(this->CornerCell(k))];
+    if (this->Triangles)
+    {
+      return k % 3 == 2 ? k - 2 : k + 1;
+    }
+    const auto cell = static_cast<std::size_t>(this->CornerCells[static_cast<std::size_t>(k)]);
+    return k + 1 < this->CellArray.offsets[cell + 1] ? k + 1 : this->CellArray.offsets[cell];
   }
   /// The corner before k in its cell (half-edge PreviousCorner(k) ends at k).
   std::int64_t PreviousCorner(std::int64_t k) const noexcept
   {
-    const auto cell = static_cast<std::size_t>(this->CornerCell(k));
+    if (this->Triangles)
+    {
+      return k % 3 == 0 ? k + 2 : k - 1;
+    }
+    const auto cell = static_cast<std::size_t>(this->CornerCells[static_cast<std::size_t>(k)]);
     return k > this->CellArray.offsets[cell] ? k - 1 : this->CellArray.offsets[cell + 1] - 1;
   }
 
   /// The corners at a point, ascending (so grouped by cell, cells ascending;
   /// a cell that repeats the point has several).
-  Span<const std::int64_t> PointCorners(std::size_t point) const noexcept
+  Span<const TopologyIndex> PointCorners(std::size_t point) const noexcept
   {
-    const std::int64_t begin = this->PointCornerOffsets[point];
-    const std::int64_t end = this->PointCornerOffsets[point + 1];
+    const TopologyIndex begin = this->PointCornerOffsets[point];
+    const TopologyIndex end = this->PointCornerOffsets[point + 1];
     return { this->Corners.data() + begin, static_cast<std::size_t>(end - begin) };
   }
 
@@ -115,10 +137,10 @@ public:
     return this->CornerEdges[static_cast<std::size_t>(k)];
   }
   /// The half-edges of an edge, ascending (so their cells ascend).
-  Span<const std::int64_t> EdgeCorners(std::size_t edge) const noexcept
+  Span<const TopologyIndex> EdgeCorners(std::size_t edge) const noexcept
   {
-    const std::int64_t begin = this->EdgeOffsets[edge];
-    const std::int64_t end = this->EdgeOffsets[edge + 1];
+    const TopologyIndex begin = this->EdgeOffsets[edge];
+    const TopologyIndex end = this->EdgeOffsets[edge + 1];
     return { this->EdgeHalfEdges.data() + begin, static_cast<std::size_t>(end - begin) };
   }
   /// Distinct cells sharing an edge: 1, 2, or 3 for three or more.
@@ -127,6 +149,21 @@ public:
   bool EdgeIsRegular(std::size_t edge) const noexcept { return (this->EdgeFlags[edge] & 4) == 0; }
   /// The cell of a manifold edge other than `cell`.
   std::int64_t OtherCell(std::size_t edge, std::int64_t cell) const noexcept;
+  /**
+   * The twin of half-edge k: the other half-edge of its edge when the edge
+   * is manifold and regular (two cells, one half-edge each), else -1.
+   */
+  std::int64_t Twin(std::int64_t k) const noexcept
+  {
+    const TopologyIndex t = this->Twins[static_cast<std::size_t>(k)];
+    return t >= -1 ? t : -2 - static_cast<std::int64_t>(t);
+  }
+  /// Whether half-edge k has a twin that runs the other way (its two cells
+  /// agree in orientation).
+  bool TwinAgrees(std::int64_t k) const noexcept
+  {
+    return this->Twins[static_cast<std::size_t>(k)] >= 0;
+  }
 
   /**
    * Replaces `neighbors` by the cells other than `cell` that have {a, b} as an
@@ -141,29 +178,36 @@ public:
   /// Counts the undirected edges of the mesh by how many cells share them.
   EdgeStatistics CountEdges() const;
 
+  /// Edges shared by three or more cells.
+  std::size_t NumberOfNonManifoldEdges() const noexcept { return this->NonManifoldEdges; }
+  /// Edges that a cell has twice (EdgeIsRegular false).
+  std::size_t NumberOfIrregularEdges() const noexcept { return this->IrregularEdges; }
+
   /// The thread count Build resolved (for passes built on this topology).
   unsigned Threads() const noexcept { return this->NumThreads; }
 
 private:
-  /// The edges one thread found for its point range, before numbering.
-  struct RangeEdges
-  {
-    std::vector<std::int64_t> offsets; ///< local edge -> first half-edge in halfEdges
-    std::vector<std::int64_t> halfEdges;
-    std::vector<std::uint8_t> flags;
-  };
-
   PolygonCells CellArray;
   std::size_t NumPoints = 0;
   unsigned NumThreads = 1;
-  std::vector<std::int64_t> CornerCells;        ///< corner -> cell
-  std::vector<std::int64_t> PointCornerOffsets; ///< NumPoints + 1 entries
-  std::vector<std::int64_t> Corners;            ///< corners, ascending per point
-  std::vector<std::int64_t> CornerEdges;        ///< half-edge -> edge, or -1
-  std::vector<std::int64_t> EdgeOffsets;        ///< NumberOfEdges() + 1 entries
-  std::vector<std::int64_t> EdgeHalfEdges;      ///< half-edges, ascending per edge
-  std::vector<std::uint8_t> EdgeFlags;          ///< bits 0-1: cells (1, 2, 3+); bit 2: irregular
-  std::vector<RangeEdges> Ranges;               ///< scratch of a parallel Build
+  bool Triangles = false;
+  std::size_t NonManifoldEdges = 0;
+  std::size_t IrregularEdges = 0;
+  Buffer<TopologyIndex> CornerCells;        ///< corner -> cell (empty for triangles)
+  Buffer<TopologyIndex> PointCornerOffsets; ///< NumPoints + 1 entries
+  Buffer<TopologyIndex> Corners;            ///< corners, ascending per point
+  Buffer<TopologyIndex> CornerEdges;        ///< half-edge -> edge, or -1
+  /// half-edge -> twin t (t >= 0: runs the other way; -2 - t: the same way),
+  /// or -1.
+  Buffer<TopologyIndex> Twins;
+  Buffer<TopologyIndex> EdgeOffsets;   ///< NumberOfEdges() + 1 entries
+  Buffer<TopologyIndex> EdgeHalfEdges; ///< half-edges, ascending per edge
+  Buffer<std::uint8_t> EdgeFlags;      ///< bits 0-1: cells (1, 2, 3+); bit 2: irregular
+  /// Scratch of Build: half-edges bucketed by smaller point, as
+  /// (larger point << 32) | (half-edge << 1) | (starts at the larger point).
+  Buffer<std::uint64_t> Spokes;
+  Buffer<TopologyIndex> Counts;       ///< scratch of Build: per thread and point
+  Buffer<TopologyIndex> SpokeOffsets; ///< scratch of Build: buckets of Spokes
 };
 
 } // namespace li

@@ -34,26 +34,25 @@ int EdgeDirection(Span<const std::int64_t> cellPoints, std::int64_t a, std::int6
 
 bool IsConsistentlyOriented(const PolygonTopology& topology, bool nonManifoldTraversal)
 {
-  const std::size_t numberOfEdges = topology.NumberOfEdges();
-  const std::int64_t* conn = topology.Cells().connectivity.data();
+  // Irregular edges, and non-manifold ones the traversal crosses: the
+  // traversal decides.
+  if (topology.NumberOfIrregularEdges() > 0 ||
+    (nonManifoldTraversal && topology.NumberOfNonManifoldEdges() > 0))
+  {
+    return false;
+  }
+  // Every other crossed edge has twins, which must start at different points.
+  const PolygonCells& cells = topology.Cells();
   const unsigned nThreads = topology.Threads();
   std::vector<std::uint8_t> consistent(nThreads, 1);
-  ParallelRanges(numberOfEdges,
+  ParallelRanges(cells.connectivity.size(),
     nThreads,
     [&](unsigned t, std::size_t begin, std::size_t end)
     {
-      for (std::size_t e = begin; e < end; ++e)
+      for (std::size_t h = begin; h < end; ++h)
       {
-        const int cells = topology.EdgeCellCount(e);
-        if (cells == 1 || (cells == 3 && !nonManifoldTraversal))
-        {
-          continue; // never crossed
-        }
-        const Span<const std::int64_t> h = topology.EdgeCorners(e);
-        // Crossed: a regular manifold edge must be run both ways (its two
-        // half-edges start at different points); anything else is decided by
-        // the traversal.
-        if (cells == 3 || h.size() != 2 || conn[h[0]] == conn[h[1]])
+        const auto k = static_cast<std::int64_t>(h);
+        if (topology.Twin(k) >= 0 && !topology.TwinAgrees(k))
         {
           consistent[t] = 0;
           return;
@@ -117,7 +116,7 @@ OrientationStatistics OrientConsistently(const PolygonTopology& topology,
           const std::int64_t from = conn[h];
           const std::int64_t to = conn[topology.NextCorner(h)];
           const std::int64_t b = flipped ? from : to; // we run a -> b
-          const Span<const std::int64_t> halfEdges = topology.EdgeCorners(e);
+          const Span<const TopologyIndex> halfEdges = topology.EdgeCorners(e);
           for (std::size_t i = 0; i < halfEdges.size();)
           {
             const std::int64_t neighbor = topology.CornerCell(halfEdges[i]);
@@ -279,10 +278,9 @@ OrientationStatistics AutoOrient(Span<const Vec3<P>> points,
 
 void ReverseCells(const PolygonCells& cells,
   Span<const std::uint8_t> reversed,
-  std::vector<std::int64_t>& connectivity,
+  Span<std::int64_t> connectivity,
   unsigned threads)
 {
-  connectivity.resize(cells.connectivity.size());
   const std::size_t numberOfCells = cells.Size();
   ParallelRanges(numberOfCells,
     ResolveThreads(threads, numberOfCells),
@@ -308,7 +306,7 @@ void ReverseCells(const PolygonCells& cells,
 
 std::vector<std::int64_t> ReverseCells(const PolygonCells& cells, Span<const std::uint8_t> reversed)
 {
-  std::vector<std::int64_t> connectivity;
+  std::vector<std::int64_t> connectivity(cells.connectivity.size());
   ReverseCells(cells, reversed, connectivity, 1);
   return connectivity;
 }

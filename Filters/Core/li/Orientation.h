@@ -13,6 +13,7 @@
 #ifndef LI_ORIENTATION_H
 #define LI_ORIENTATION_H
 
+#include "li/Memory.h"
 #include "li/MeshTopology.h"
 #include "li/Types.h"
 
@@ -107,10 +108,11 @@ OrientationStatistics AutoOrient(Span<const Vec3<P>> points,
 std::vector<std::int64_t> ReverseCells(const PolygonCells& cells,
   Span<const std::uint8_t> reversed);
 
-/// ReverseCells into `connectivity` (resized), on `threads` threads.
+/// ReverseCells into `connectivity` (size cells.connectivity.size()), on
+/// `threads` threads.
 void ReverseCells(const PolygonCells& cells,
   Span<const std::uint8_t> reversed,
-  std::vector<std::int64_t>& connectivity,
+  Span<std::int64_t> connectivity,
   unsigned threads);
 
 } // namespace li

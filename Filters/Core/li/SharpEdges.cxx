@@ -35,7 +35,8 @@ public:
     const std::uint8_t* degenerate,
     const Joins& joins)
   {
-    const Span<const std::int64_t> corners = topology.PointCorners(static_cast<std::size_t>(point));
+    const Span<const TopologyIndex> corners =
+      topology.PointCorners(static_cast<std::size_t>(point));
     this->Cells.clear();
     for (const std::int64_t k : corners)
     {
@@ -67,12 +68,12 @@ public:
       }
       for (const std::int64_t h : { k, topology.PreviousCorner(k) })
       {
-        const std::int64_t edge = topology.CornerEdge(h);
-        if (edge < 0 || !joins(static_cast<std::size_t>(edge)))
+        // joins(h): the other cell when the edge of half-edge h joins, else -1.
+        const std::int64_t other = joins(h, cell);
+        if (other < 0)
         {
           continue;
         }
-        const std::int64_t other = topology.OtherCell(static_cast<std::size_t>(edge), cell);
         const auto otherAt = static_cast<std::size_t>(
           std::lower_bound(this->Cells.begin(), this->Cells.end(), other) - this->Cells.begin());
         this->Union(static_cast<int>(at), static_cast<int>(otherAt));
@@ -139,12 +140,12 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   const double cosAngle = std::cos(featureAngle * degreesToRadians);
   const std::size_t numberOfPoints = topology.NumberOfPoints();
   const std::size_t numberOfCells = topology.NumberOfCells();
-  const std::size_t numberOfEdges = topology.NumberOfEdges();
   const PolygonCells& cells = topology.Cells();
-  const unsigned nThreads = ResolveThreads(threads, std::max(numberOfPoints, numberOfEdges));
+  const unsigned nThreads = ResolveThreads(threads, cells.connectivity.size());
 
-  // Degenerate cells, then the smooth manifold edges, in parallel.
-  std::vector<std::uint8_t> degenerate(numberOfCells);
+  // Degenerate cells, then the smooth half-edges (a twin, both cells with a
+  // normal, dot > cos), in parallel.
+  Buffer<std::uint8_t> degenerate(numberOfCells);
   ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
@@ -155,29 +156,61 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
         degenerate[c] = n.x == N(0) && n.y == N(0) && n.z == N(0);
       }
     });
-  std::vector<std::uint8_t> smooth(numberOfEdges);
-  ParallelRanges(numberOfEdges,
+  const auto smoothPair = [&](std::int64_t a, std::int64_t b)
+  {
+    return !degenerate[static_cast<std::size_t>(a)] && !degenerate[static_cast<std::size_t>(b)] &&
+      glm::dot(glm::dvec3(faceNormals[static_cast<std::size_t>(a)]),
+        glm::dvec3(faceNormals[static_cast<std::size_t>(b)])) > cosAngle;
+  };
+  // The step around a smooth fan, in cell order (the neighbours' data is
+  // near): from corner k through the half-edge arriving there to its twin,
+  // which leaves the point from the next cell when the two cells agree in
+  // orientation; -1 when that edge does not join the cells (or they do not
+  // agree: the union-find decides).
+  Buffer<TopologyIndex> step(cells.connectivity.size());
+  Buffer<std::uint8_t> joined(cells.connectivity.size()); // half-edge with a twin, smooth
+  ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
     {
-      for (std::size_t e = begin; e < end; ++e)
+      for (std::size_t c = begin; c < end; ++c)
       {
-        bool joins = false;
-        if (topology.EdgeCellCount(e) == 2)
+        for (std::int64_t k = cells.offsets[c]; k < cells.offsets[c + 1]; ++k)
         {
-          const std::int64_t a = topology.CornerCell(topology.EdgeCorners(e)[0]);
-          const std::int64_t b = topology.OtherCell(e, a);
-          joins = !degenerate[static_cast<std::size_t>(a)] &&
-            !degenerate[static_cast<std::size_t>(b)] &&
-            glm::dot(glm::dvec3(faceNormals[static_cast<std::size_t>(a)]),
-              glm::dvec3(faceNormals[static_cast<std::size_t>(b)])) > cosAngle;
+          const std::int64_t arriving = topology.PreviousCorner(k);
+          const std::int64_t twin = topology.Twin(arriving);
+          const bool smooth =
+            twin >= 0 && smoothPair(static_cast<std::int64_t>(c), topology.CornerCell(twin));
+          joined[static_cast<std::size_t>(arriving)] = smooth;
+          step[static_cast<std::size_t>(k)] = smooth && topology.TwinAgrees(arriving)
+            ? static_cast<TopologyIndex>(twin)
+            : TopologyIndex(-1);
         }
-        smooth[e] = joins;
       }
     });
+  // The cell that the edge of half-edge h joins to `cell` (a smooth manifold
+  // edge), else -1; irregular manifold edges (a cell has the edge twice)
+  // have no twin and are tested here.
+  const auto joins = [&](std::int64_t h, std::int64_t cell) -> std::int64_t
+  {
+    if (topology.Twin(h) >= 0)
+    {
+      return joined[static_cast<std::size_t>(h)] ? topology.CornerCell(topology.Twin(h)) : -1;
+    }
+    const std::int64_t edge = topology.CornerEdge(h);
+    if (edge < 0 || topology.EdgeCellCount(static_cast<std::size_t>(edge)) != 2)
+    {
+      return -1;
+    }
+    const std::int64_t other = topology.OtherCell(static_cast<std::size_t>(edge), cell);
+    return smoothPair(cell, other) ? other : -1;
+  };
 
   // Regions around each point, over point ranges; each range's entries are
   // in ascending point order, so their concatenation is the serial order.
+  // Most points sit in one smooth fan: walking around it visits every corner
+  // of the point only if the fan is whole and smooth; any other point takes
+  // the union-find.
   std::vector<std::vector<SplitEntry>> entries(nThreads);
   std::vector<std::size_t> added(nThreads, 0);
   ParallelRanges(numberOfPoints,
@@ -185,9 +218,36 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
     [&](unsigned t, std::size_t begin, std::size_t end)
     {
       PointRegions regions;
-      const auto joins = [&smooth](std::size_t e) { return smooth[e] != 0; };
       for (std::size_t p = begin; p < end; ++p)
       {
+        const Span<const TopologyIndex> corners = topology.PointCorners(p);
+        const std::size_t m = corners.size();
+        if (m <= 1)
+        {
+          continue;
+        }
+        // Every corner must step on (independent loads), then the walk around
+        // the fan (now from the cache) must visit all of them.
+        bool smooth = true;
+        for (const TopologyIndex k : corners)
+        {
+          smooth = smooth && step[static_cast<std::size_t>(k)] >= 0;
+        }
+        if (smooth)
+        {
+          const std::int64_t first = corners[0];
+          std::int64_t k = first;
+          std::size_t steps = 0;
+          do
+          {
+            k = step[static_cast<std::size_t>(k)];
+            ++steps;
+          } while (k > first && steps < m);
+          if (k == first && steps == m)
+          {
+            continue; // one smooth fan: one region
+          }
+        }
         const auto point = static_cast<std::int64_t>(p);
         const int count = regions.Label(topology, point, degenerate.data(), joins);
         if (count <= 1)

@@ -7,6 +7,7 @@
 #ifndef LI_SHARP_EDGES_H
 #define LI_SHARP_EDGES_H
 
+#include "li/Memory.h"
 #include "li/MeshTopology.h"
 #include "li/Types.h"
 
@@ -24,11 +25,11 @@ struct SharpEdgeSplit
   /// originalPoint are empty (the input connectivity stands).
   std::size_t addedPoints = 0;
   /// The rewritten point ids, with the input cells' offsets.
-  std::vector<std::int64_t> connectivity;
+  Buffer<std::int64_t> connectivity;
   /// Output point -> input point it duplicates. Entries [0, numberOfPoints)
   /// are the identity; the duplicates follow, ordered by the input point
   /// they copy, then by the region they serve.
-  std::vector<std::int64_t> originalPoint;
+  Buffer<std::int64_t> originalPoint;
 };
 
 /**

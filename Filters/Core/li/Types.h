@@ -69,15 +69,18 @@ public:
     , Size(size)
   {
   }
-  template<typename U, typename = std::enable_if_t<std::is_convertible<U (*)[], T (*)[]>::value>>
-  Span(std::vector<U>& v) noexcept // NOLINT(google-explicit-constructor)
+  template<typename U,
+    typename A,
+    typename = std::enable_if_t<std::is_convertible<U (*)[], T (*)[]>::value>>
+  Span(std::vector<U, A>& v) noexcept // NOLINT(google-explicit-constructor)
     : Data(v.data())
     , Size(v.size())
   {
   }
   template<typename U,
+    typename A,
     typename = std::enable_if_t<std::is_convertible<const U (*)[], T (*)[]>::value>>
-  Span(const std::vector<U>& v) noexcept // NOLINT(google-explicit-constructor)
+  Span(const std::vector<U, A>& v) noexcept // NOLINT(google-explicit-constructor)
     : Data(v.data())
     , Size(v.size())
   {
