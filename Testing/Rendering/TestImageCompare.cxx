@@ -8,7 +8,6 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 namespace
@@ -119,7 +118,7 @@ TEST(ImageCompare, SizeMismatchFails)
 
 TEST(ImageCompare, MissingBaselineFailsAndSaysHowToCreateIt)
 {
-  if (std::getenv("LI_REGENERATE_BASELINES"))
+  if (li::testing::RegeneratingBaselines())
   {
     GTEST_SKIP() << "baselines are being regenerated";
   }

@@ -15,6 +15,12 @@ std::string BaselinePath(const std::string& name)
   return std::string(LI_BASELINE_DIR) + "/" + name + ".png";
 }
 
+bool RegeneratingBaselines()
+{
+  const char* regenerate = std::getenv("LI_REGENERATE_BASELINES");
+  return regenerate && *regenerate && std::string(regenerate) != "0";
+}
+
 std::string OutputDirectory()
 {
   return LI_TEST_OUTPUT_DIR;
@@ -94,8 +100,7 @@ ImageComparison CompareWithBaseline(const OIIO::ImageBuf& actual,
   const ImageThresholds& thresholds)
 {
   const std::string baselinePath = BaselinePath(name);
-  const char* regenerate = std::getenv("LI_REGENERATE_BASELINES");
-  if (regenerate && *regenerate && std::string(regenerate) != "0")
+  if (RegeneratingBaselines())
   {
     ImageComparison result;
     std::string error;

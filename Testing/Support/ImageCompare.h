@@ -69,6 +69,10 @@ ImageComparison CompareWithBaseline(const OIIO::ImageBuf& actual,
  */
 OIIO::ImageBuf ReadBaseline(const std::string& name, std::string& error);
 
+/// True when LI_REGENERATE_BASELINES is set to anything but "" or "0": then
+/// CompareWithBaseline writes baselines instead of comparing.
+bool RegeneratingBaselines();
+
 /// Path of the baseline of `name` (whether or not it exists).
 std::string BaselinePath(const std::string& name);
 
