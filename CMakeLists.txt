@@ -21,6 +21,8 @@ option(BUILD_SHARED_LIBS "Build shared libraries (as VTK and ParaView plugins ex
 option(LOCALILLUMINATION_BUILD_PLUGIN "Build the ParaView plugin (finds ParaView 5.11 and its VTK)" ON)
 option(LOCALILLUMINATION_BUILD_TESTING "Build the unit, render and ParaView tests" ON)
 option(LOCALILLUMINATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(LOCALILLUMINATION_REQUIRE_ALL_TESTS
+  "Fail the configure when a tool that some tests need is missing, instead of leaving those tests out (CI)" OFF)
 option(LOCALILLUMINATION_SANITIZE "Build the project's code with AddressSanitizer and UndefinedBehaviorSanitizer (no recovery)" OFF)
 option(LOCALILLUMINATION_FUZZ "Build the libFuzzer targets of Testing/Fuzz (Clang; implies LOCALILLUMINATION_SANITIZE)" OFF)
 if(LOCALILLUMINATION_FUZZ)

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Scripts/setup.sh [BUILD_DIR]: everything a fresh Debian 12 machine needs,
-# then configure and build. Safe to run again: installs only what is missing
-# and rebuilds incrementally. BUILD_DIR defaults to ./build.
+# Scripts/setup.sh [BUILD_DIR [CMAKE_ARGS...]]: everything a fresh Debian 12
+# machine needs, then configure (with CMAKE_ARGS) and build. Safe to run
+# again: installs only what is missing and rebuilds incrementally. BUILD_DIR
+# defaults to ./build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
+shift $(($# > 0 ? 1 : 0))
 
 packages=(
   build-essential cmake clang-format clang libclang-rt-14-dev
@@ -26,6 +28,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build.configure.log" 2>&1 ||
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
 cmake --build "$build" -j"$(nproc)"

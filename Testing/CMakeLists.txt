@@ -3,6 +3,16 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
+# li_tests_left_out(<why>): some tests cannot be registered because a tool is
+# missing. A STATUS line, or with LOCALILLUMINATION_REQUIRE_ALL_TESTS (CI) a
+# failed configure, so that no test vanishes from a CI run.
+function(li_tests_left_out why)
+  if(LOCALILLUMINATION_REQUIRE_ALL_TESTS)
+    message(FATAL_ERROR "${why}, and LOCALILLUMINATION_REQUIRE_ALL_TESTS is ON (Scripts/setup.sh installs every tool)")
+  endif()
+  message(STATUS "${why}")
+endfunction()
+
 add_subdirectory(Support)
 
 if(LOCALILLUMINATION_BUILD_TESTING)
@@ -22,6 +32,9 @@ endif()
 # Formatting is part of the contract: clang-format with the repository's
 # .clang-format must leave every source unchanged.
 find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)
+if(LOCALILLUMINATION_BUILD_TESTING AND NOT CLANG_FORMAT_EXECUTABLE)
+  li_tests_left_out("clang-format not found: Format.ClangFormat skipped")
+endif()
 if(LOCALILLUMINATION_BUILD_TESTING AND CLANG_FORMAT_EXECUTABLE)
   file(GLOB_RECURSE _li_sources CONFIGURE_DEPENDS
     "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"

@@ -19,6 +19,8 @@ li_add_gtest(TestPhongShading
 set(_li_surface_normals_ghosts)
 if(TARGET VTK::FiltersParallelDIY2)
   set(_li_surface_normals_ghosts VTK::FiltersParallelDIY2)
+else()
+  li_tests_left_out("VTK::FiltersParallelDIY2 not found: the ghost-cell tests of TestSurfaceNormals skipped")
 endif()
 li_add_gtest(TestSurfaceNormals
   SOURCES TestSurfaceNormals.cxx
