@@ -7,7 +7,9 @@
 # With LOCALILLUMINATION_FUZZ (Clang) they link libFuzzer, and the whole
 # project is built with coverage, ASan and UBSan (Scripts/fuzz.sh). In every
 # build the same code is also linked to a replay main that runs the inputs in
-# regressions/<target>/ (one file per past finding) under CTest.
+# regressions/<target>/ under CTest: a hand-made seed of the target's main
+# path (MakeSeeds.py writes them) and one file per past finding. Every target
+# must have that folder, so that every target's replay is registered.
 set(_li_fuzz_targets
   "FuzzPointNormals:LocalIllumination::Core"
   "FuzzPhongShading:LocalIllumination::Core"
@@ -32,8 +34,10 @@ foreach(_li_entry IN LISTS _li_fuzz_targets)
   localillumination_warnings(${target}Replay)
   set(regressions "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}")
   file(GLOB _li_inputs CONFIGURE_DEPENDS "${regressions}/*")
-  if(_li_inputs)
-    add_test(NAME Fuzz.${target}.Regressions COMMAND ${target}Replay ${_li_inputs})
-    set_tests_properties(Fuzz.${target}.Regressions PROPERTIES LABELS "fuzz")
+  if(NOT _li_inputs)
+    message(FATAL_ERROR "${regressions} is missing or empty: every fuzz target needs at least a seed "
+      "input (Testing/Fuzz/MakeSeeds.py), so that CTest replays it (Fuzz.${target}.Regressions)")
   endif()
+  add_test(NAME Fuzz.${target}.Regressions COMMAND ${target}Replay ${_li_inputs})
+  set_tests_properties(Fuzz.${target}.Regressions PROPERTIES LABELS "fuzz")
 endforeach()
