@@ -28,8 +28,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <set>
@@ -501,10 +503,36 @@ TEST(BadInput, NoLights)
     Warns("Nothing to compute"));
 }
 
+namespace
+{
+/// vtkPhongShading's PhongColor values for `input` lit by `lights` (the
+/// material of Filters), clamped or not.
+std::vector<double> PhongColors(vtkPolyData* input,
+  const std::vector<vtkSmartPointer<vtkLight>>& lights,
+  bool clamp)
+{
+  Filters f(lights);
+  f.shading->SetClamp(clamp);
+  f.shading->SetInputData(input);
+  f.shading->Update();
+  vtkDataArray* color = vtkDataSet::SafeDownCast(f.shading->GetOutputDataObject(0))
+                          ->GetPointData()
+                          ->GetArray("PhongColor");
+  std::vector<double> values;
+  for (vtkIdType i = 0; color && i < color->GetNumberOfValues(); ++i)
+  {
+    values.push_back(color->GetVariantValue(i).ToDouble());
+  }
+  return values;
+}
+} // namespace
+
 TEST(BadInput, ThousandLights)
 {
   // 1000 lights of every type: each gets its arrays, and the colour is the
-  // clamped sum (checked against 1000 times one light's unclamped value).
+  // clamped sum of the lights' contributions, checked at every point and
+  // channel against the 1000 lights shaded one at a time, unclamped:
+  // min(1, ka G + sum_i (colour with light i alone - ka G)).
   std::vector<vtkSmartPointer<vtkLight>> lights;
   std::mt19937 random(7);
   std::uniform_real_distribution<double> u(-3, 3);
@@ -535,6 +563,28 @@ TEST(BadInput, ThousandLights)
       EXPECT_GT(maximum, 0.05) << "a thousand lights of intensity 1e-3 must light the top";
       EXPECT_LE(maximum, 1.0);
     });
+  const std::vector<double> all = PhongColors(input, lights, true);
+  const std::vector<double> ambient = PhongColors(input, {}, false); // ka G
+  ASSERT_EQ(all.size(), 3 * static_cast<std::size_t>(input->GetNumberOfPoints()));
+  ASSERT_EQ(ambient.size(), all.size());
+  std::vector<double> sum = ambient;
+  for (const auto& light : lights)
+  {
+    const std::vector<double> alone = PhongColors(input, { light }, false);
+    ASSERT_EQ(alone.size(), sum.size());
+    for (std::size_t i = 0; i < sum.size(); ++i)
+    {
+      sum[i] += alone[i] - ambient[i];
+    }
+  }
+  int clamped = 0;
+  for (std::size_t i = 0; i < all.size(); ++i)
+  {
+    clamped += sum[i] > 1;
+    // PhongColor is float: each term is rounded to 2^-24 relative, 1000 of them.
+    EXPECT_NEAR(all[i], std::min(1.0, sum[i]), 1e-5) << "point " << i / 3 << ", channel " << i % 3;
+  }
+  std::cout << clamped << " of " << all.size() << " values clamped to 1\n";
   Filters f(lights);
   f.reflection->SetInputData(input);
   f.reflection->Update();

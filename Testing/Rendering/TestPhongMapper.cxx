@@ -34,6 +34,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -43,6 +44,7 @@
 namespace
 {
 constexpr int Size = 200;
+constexpr double Background[3] = { 0.1, 0.1, 0.15 };
 
 vtkSmartPointer<vtkPolyData> Sphere(int theta = 96,
   int phi = 48,
@@ -126,6 +128,7 @@ struct Scene
   int theta = 96, phi = 48;
   bool flipNormals = false;
   bool zeroNormals = false; ///< every point normal (0, 0, 0)
+  bool unlit = false;       ///< the actor's lighting off (VTK's unlit shader)
   double endPhi = 180;      ///< < 180: an open cap around +z
   double redScale = 1.0;
   double cameraAzimuth = 0, cameraElevation = 0;
@@ -202,9 +205,10 @@ struct Rig
     p->SetSpecular(s.specular);
     p->SetSpecularPower(s.specularPower);
     p->SetInterpolationToPhong();
+    p->SetLighting(!s.unlit);
 
     this->renderer->AddActor(this->actor);
-    this->renderer->SetBackground(0.1, 0.1, 0.15);
+    this->renderer->SetBackground(Background[0], Background[1], Background[2]);
     this->renderer->AutomaticLightCreationOff();
     this->renderer->SetAmbient(s.globalAmbient[0], s.globalAmbient[1], s.globalAmbient[2]);
     for (const auto& light : s.lights)
@@ -497,6 +501,97 @@ TEST(PhongMapper, TwoSidedLighting)
   EXPECT_TRUE(c.passed) << c.message;
 }
 
+namespace
+{
+/// One flag per pixel (row-major, Size x Size).
+using Mask = std::vector<char>;
+
+/// The pixels `s`'s object covers: those that differ from the background in
+/// a reference render of the same scene with the actor's lighting off (a flat
+/// colour far from the background, the same mapper and geometry).
+Mask Footprint(Scene s)
+{
+  s.unlit = true;
+  s.color[0] = s.color[1] = s.color[2] = 1.0;
+  s.redScale = 1.0;
+  s.ambient = 0.5;
+  s.diffuse = 0.5;
+  const OIIO::ImageBuf image = Render(s);
+  Mask mask(Size * Size, 0);
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = 0; x < Size; ++x)
+    {
+      float pixel[3];
+      image.getpixel(x, y, pixel, 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        mask[y * Size + x] |= std::abs(pixel[c] - Background[c]) > 0.25;
+      }
+    }
+  }
+  return mask;
+}
+
+/// Every pixel of `footprint` has the colour `inside`, and every other pixel
+/// the background, within 1/255 per channel.
+void ExpectRegions(const OIIO::ImageBuf& image,
+  const Mask& footprint,
+  const double inside[3],
+  const std::string& what)
+{
+  std::size_t covered = 0, wrongInside = 0, wrongOutside = 0;
+  std::string first;
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = 0; x < Size; ++x)
+    {
+      const bool in = footprint[y * Size + x] != 0;
+      const double* expected = in ? inside : Background;
+      float pixel[3];
+      image.getpixel(x, y, pixel, 3);
+      bool wrong = false;
+      for (int c = 0; c < 3; ++c)
+      {
+        wrong |= !(std::abs(pixel[c] - expected[c]) <= 1.0 / 255.0);
+      }
+      covered += in;
+      (in ? wrongInside : wrongOutside) += wrong;
+      if (wrong && first.empty())
+      {
+        first = "first at (" + std::to_string(x) + ", " + std::to_string(y) +
+          "): " + std::to_string(pixel[0]) + " " + std::to_string(pixel[1]) + " " +
+          std::to_string(pixel[2]) + ", expected " + std::to_string(expected[0]) + " " +
+          std::to_string(expected[1]) + " " + std::to_string(expected[2]);
+      }
+    }
+  }
+  EXPECT_EQ(wrongInside, 0u) << what << ": pixels of the object's footprint (" << covered
+                             << ") that differ; " << first;
+  EXPECT_EQ(wrongOutside, 0u) << what << ": pixels outside the footprint that are not the "
+                              << "background; " << first;
+}
+
+/// ExpectRegions with `s`'s footprint, which must be the sphere's (a third of
+/// the image: radius 1 at distance 4, 40 degree view angle).
+void ExpectOverTheObject(const OIIO::ImageBuf& image,
+  const Scene& s,
+  const double inside[3],
+  const std::string& what)
+{
+  const Mask footprint = Footprint(s);
+  const auto covered = std::count(footprint.begin(), footprint.end(), 1);
+  ASSERT_GT(covered, Size * Size / 4) << "the reference render must show the sphere";
+  ExpectRegions(image, footprint, inside, what);
+}
+
+/// ExpectRegions with no footprint: nothing but the background.
+void ExpectNothingDrawn(const OIIO::ImageBuf& image, const std::string& what)
+{
+  ExpectRegions(image, Mask(Size * Size, 0), Background, what);
+}
+} // namespace
+
 TEST(PhongMapper, ZeroNormalsGiveTheAmbientTermNotNaN)
 {
   // n = 0: n.l = 0 for every light, so only ka (G + sum La) remains.
@@ -506,16 +601,12 @@ TEST(PhongMapper, ZeroNormalsGiveTheAmbientTermNotNaN)
   s.globalAmbient[0] = s.globalAmbient[1] = s.globalAmbient[2] = 0.5;
   const OIIO::ImageBuf image = Render(s);
   const double ambientLight[3] = { 0.6, 0.55, 0.5 };
-  for (int y : { Size / 2, Size / 3, 2 * Size / 3 })
+  double expected[3];
+  for (int c = 0; c < 3; ++c)
   {
-    float pixel[3];
-    image.getpixel(Size / 2, y, pixel, 3);
-    for (int c = 0; c < 3; ++c)
-    {
-      const double expected = s.ambient * s.color[c] * ambientLight[c];
-      EXPECT_NEAR(pixel[c], expected, 1.0 / 255.0) << "row " << y << " channel " << c;
-    }
+    expected[c] = s.ambient * s.color[c] * ambientLight[c];
   }
+  ExpectOverTheObject(image, s, expected, "ka (G + sum La) over the whole sphere");
 }
 
 TEST(PhongMapper, InvalidLightIsReportedOnceAndIgnored)
@@ -536,12 +627,12 @@ TEST(PhongMapper, InvalidLightIsReportedOnceAndIgnored)
   ASSERT_EQ(errors.size(), 1u) << "one message for one problem, not one per frame";
   EXPECT_NE(errors[0].find("light 0 (point): AttenuationValues"), std::string::npos) << errors[0];
   // The light is ignored: ka G everywhere on the sphere.
-  float centre[3];
-  image.getpixel(Size / 2, Size / 2, centre, 3);
+  double expected[3];
   for (int c = 0; c < 3; ++c)
   {
-    EXPECT_NEAR(centre[c], s.ambient * s.color[c], 1.0 / 255.0) << "channel " << c;
+    expected[c] = s.ambient * s.color[c];
   }
+  ExpectOverTheObject(image, s, expected, "ka G over the whole sphere");
 }
 
 // --- the bad-input contract (README, "Bad input") --------------------------
@@ -588,16 +679,6 @@ int DifferentPixels(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b)
   return count;
 }
 
-void ExpectCentre(const OIIO::ImageBuf& image, const double expected[3], const char* what)
-{
-  float pixel[3];
-  image.getpixel(Size / 2, Size / 2, pixel, 3);
-  for (int c = 0; c < 3; ++c)
-  {
-    EXPECT_NEAR(pixel[c], expected[c], 1.0 / 255.0) << what << ", channel " << c;
-  }
-}
-
 TEST(PhongMapperBadInput, EmptyData)
 {
   Scene s = MixedScene();
@@ -605,8 +686,7 @@ TEST(PhongMapperBadInput, EmptyData)
   std::vector<std::string> errors;
   const OIIO::ImageBuf image = RenderWatched(s, errors);
   EXPECT_TRUE(errors.empty()) << Joined(errors);
-  const double background[3] = { 0.1, 0.1, 0.15 };
-  ExpectCentre(image, background, "the background");
+  ExpectNothingDrawn(image, "empty data");
 }
 
 TEST(PhongMapperBadInput, NoPolygons)
@@ -670,7 +750,7 @@ TEST(PhongMapperBadInput, NaNNormalsGiveTheAmbientTerm)
   {
     expected[c] = s.ambient * s.color[c] * ambientLight[c];
   }
-  ExpectCentre(image, expected, "ka (G + sum La)");
+  ExpectOverTheObject(image, s, expected, "ka (G + sum La) over the whole sphere");
 }
 
 TEST(PhongMapperBadInput, MissingNormalsUseFacetNormals)
@@ -703,8 +783,7 @@ TEST(PhongMapperBadInput, NormalsShorterThanThePointsAreAnError)
   const OIIO::ImageBuf image = RenderWatched(s, errors, 3);
   ASSERT_EQ(errors.size(), 1u) << Joined(errors);
   EXPECT_NE(errors[0].find("\"Short\" has 5 tuples"), std::string::npos) << errors[0];
-  const double background[3] = { 0.1, 0.1, 0.15 };
-  ExpectCentre(image, background, "nothing drawn");
+  ExpectNothingDrawn(image, "normals shorter than the points");
 }
 
 TEST(PhongMapperBadInput, NoLightsGiveGlobalAmbient)
@@ -722,7 +801,7 @@ TEST(PhongMapperBadInput, NoLightsGiveGlobalAmbient)
   {
     expected[c] = s.ambient * s.color[c] * s.globalAmbient[c];
   }
-  ExpectCentre(image, expected, "ka G");
+  ExpectOverTheObject(image, s, expected, "ka G over the whole sphere");
 }
 
 TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
