@@ -51,8 +51,9 @@ endfunction()
 li_add_mpi_pvbatch_test(MPISurfaceNormals TestMPISurfaceNormals.py 1 2 4)
 li_add_mpi_pvbatch_test(MPIPhongSurface TestMPIPhongSurface.py 1 2 4)
 
-# The GUI smoke test: paraview --script=TestGuiSmoke.py --exit, whose exit
-# code is the script's status (os._exit). --dr: no user settings.
+# The GUI smoke test: paraview --script=TestGuiSmoke.py --exit. The GUI exits 0
+# when an exception escapes the script, so the test passes only when the last
+# line is the script's "all checks passed". --dr: no user settings.
 find_program(LOCALILLUMINATION_PARAVIEW NAMES paraview)
 if(LOCALILLUMINATION_PARAVIEW)
   add_test(NAME ParaView.GuiSmoke
@@ -61,6 +62,7 @@ if(LOCALILLUMINATION_PARAVIEW)
   set_tests_properties(ParaView.GuiSmoke PROPERTIES
     ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images"
     FIXTURES_REQUIRED Xvfb
+    PASS_REGULAR_EXPRESSION "(^|\n)all checks passed[\r\n]*$"
     LABELS "paraview;gui"
     TIMEOUT 120)
 else()

@@ -2,30 +2,27 @@
 # Surface Normals to a sphere, shows it as a "Phong Surface" lit by a spot
 # light added through the Light Inspector's proxy (the view's AdditionalLights,
 # as AddLight and the inspector's "Add Light" do), saves a screenshot and
-# compares it with Data/Baselines/ParaView_GuiSmoke.png. The GUI's exit code is
-# the test's status (os._exit, through li_testing.finish); the last line printed
-# is "all checks passed" or "N checks failed" for CTest's regular expressions.
+# compares it with Data/Baselines/ParaView_GuiSmoke.png; a 5% tint and flipped
+# normals fail that comparison. The GUI ignores an exception that escapes a
+# --script (and exits 0), so everything but the first lines runs under one
+# guard. The test passes only when the last line printed is "all checks
+# passed" (CTest's PASS_REGULAR_EXPRESSION); a failed check or an exception
+# prints something else and exits 1 (os._exit, through li_testing.finish).
 import os
 import sys
+import traceback
 
 # The GUI sends print() to its Python shell; CTest's log wants the terminal.
 sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
-try:  # the GUI runs the script without __file__, and an escaping exception exits 0
+try:  # the GUI runs the script without __file__
     sys.path.insert(0, os.path.join(os.environ["LOCALILLUMINATION_SOURCE_DIR"], "Testing", "ParaView"))
     import li_testing  # noqa: E402
     from li_testing import check, finish  # noqa: E402
-except Exception as error:
-    print("FAIL: cannot import li_testing:", error)
-    sys.stdout.flush()
-    os._exit(1)
+    from paraview.simple import *  # noqa: E402,F401,F403
 
-from paraview.simple import *  # noqa: E402,F401,F403
-
-try:
     LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
     check("SurfaceNormals" in globals(), "the plugin's Surface Normals filter is defined after LoadPlugin")
-    out_dir = li_testing.OUTPUT_DIR
-    os.makedirs(out_dir, exist_ok=True)
+    os.makedirs(li_testing.OUTPUT_DIR, exist_ok=True)
 
     sphere = Sphere(ThetaResolution=96, PhiResolution=48)
     normals = SurfaceNormals(Input=sphere)
@@ -71,12 +68,11 @@ try:
     display.GlobalAmbient = [0.05, 0.05, 0.05]
     check(display.Representation == "Phong Surface", "the display's representation is Phong Surface")
 
-    path = os.path.join(out_dir, "ParaView_GuiSmoke.actual.png")
-    Render(view)
-    SaveScreenshot(path, view, ImageResolution=[300, 300])
-    li_testing.compare_with_baseline(path, "ParaView_GuiSmoke")
-except Exception as error:  # an exception in a --script does not change the GUI's exit code
-    import traceback
+    li_testing.compare_with_baseline(li_testing.screenshot(view, "ParaView_GuiSmoke.actual"), "ParaView_GuiSmoke")
+    li_testing.check_wrong_renders_fail("ParaView_GuiSmoke", view, normals, display)
+except BaseException as error:  # SystemExit and KeyboardInterrupt too: nothing may end the script early
     traceback.print_exc()
-    check(False, "exception: %s" % error)
+    print("FAIL: %s: %s" % (type(error).__name__, error))
+    sys.stdout.flush()
+    os._exit(1)
 finish()

@@ -3,13 +3,13 @@
 # Surface Normals) shown as a "Phong Surface" with a spot light and a distant
 # light, composited over the ranks, equals the one baseline
 # ParaView_MPIPhongSurface.png (rendered with -np 1) within the render-test
-# thresholds; a 5% tint of the spot light's colour fails the same comparison.
+# thresholds; a 5% tint and flipped normals fail the same comparison.
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import li_testing  # noqa: E402
-from li_testing import check, failures  # noqa: E402
+from li_testing import failures  # noqa: E402
 
 from paraview.simple import *  # noqa: E402,F401,F403
 from paraview import servermanager  # noqa: E402
@@ -76,25 +76,13 @@ display.UseGlobalAmbient = 1
 display.GlobalAmbient = [0.05, 0.05, 0.1]
 
 
-def shot(name):
-    path = os.path.join(out_dir, "%s.np%d.png" % (name, RANKS))
-    Render(view)
-    SaveScreenshot(path, view, ImageResolution=[300, 300])
-    return path
-
-
-actual = shot("ParaView_MPIPhongSurface.actual")
+actual = li_testing.screenshot(view, "ParaView_MPIPhongSurface.actual.np%d" % RANKS)
 print("np %d:" % RANKS, end=" ")
 li_testing.compare_with_baseline(actual, "ParaView_MPIPhongSurface")
 
-# A wrong change: the spot light's colour 5% less red fails against the baseline.
-if os.path.exists(li_testing.baseline_path("ParaView_MPIPhongSurface")):
-    spot.DiffuseColor = [0.95, 0.8, 0.6]
-    passed, message = li_testing.compare_images(
-        li_testing.read_png(shot("ParaView_MPIPhongSurface.tint")),
-        li_testing.read_png(li_testing.baseline_path("ParaView_MPIPhongSurface")))
-    print("np %d, spot light 5%% less red:" % RANKS, message)
-    check(not passed, "a 5% tint of the spot light fails the comparison")
+# Small wrong changes fail the same comparison with the baseline.
+print("np %d:" % RANKS)
+li_testing.check_wrong_renders_fail("ParaView_MPIPhongSurface", view, normals, display, ".np%d" % RANKS)
 
 # Under MPI neither sys.exit nor os._exit ends pvbatch cleanly (mpiexec reports
 # an improper exit), and a live view hangs the exit: delete the view, then end

@@ -1,7 +1,7 @@
 # pvbatch TestPhongSurface.py: the "Phong Surface" representation in a render
-# view against a baseline; a light changed from Python changes the image; a 5%
-# tint and flipped normals fail the comparison; the Light proxy's specular
-# colour survives a later diffuse change.
+# view against a baseline; a light changed from Python changes the image; the
+# Light proxy's specular colour survives a later diffuse change; a 5% tint and
+# flipped normals fail the comparison with the baseline.
 import os
 import sys
 
@@ -60,10 +60,7 @@ display.GlobalAmbient = [0.05, 0.05, 0.1]
 
 
 def shot(name):
-    path = os.path.join(out_dir, name + ".png")
-    Render(view)
-    SaveScreenshot(path, view, ImageResolution=[300, 300])
-    return path
+    return li_testing.screenshot(view, name)
 
 
 base = shot("ParaView_PhongSurface.actual")
@@ -85,27 +82,8 @@ passed, message = li_testing.compare_images(li_testing.read_png(shot("ParaView_P
 print("diffuse colour restored:", message)
 check(passed, "the specular colour survives a diffuse change: " + message)
 
-# Small wrong changes fail the same comparison.
-display.DiffuseColor = [0.9 * 0.95, 0.6, 0.3]
-display.AmbientColor = [0.9 * 0.95, 0.6, 0.3]
-passed, message = li_testing.compare_images(li_testing.read_png(shot("ParaView_PhongSurface.tint")), reference)
-print("5% less red:", message)
-check(not passed, "a 5% tint fails the comparison")
-display.DiffuseColor = [0.9, 0.6, 0.3]
-display.AmbientColor = [0.9, 0.6, 0.3]
-# Normals reversed without reversing the polygons (FlipNormals would reverse
-# both, which two-sided lighting renders the same).
-flipped = Calculator(Input=normals, ResultArrayName="Normals", Function="-Normals", ResultNormals=1)
-Hide(normals, view)
-flippedDisplay = Show(flipped, view)
-flippedDisplay.ColorArrayName = ["POINTS", ""]
-flippedDisplay.Representation = "Phong Surface"
-for name in ("DiffuseColor", "AmbientColor", "Ambient", "Specular", "PhongShininess", "UseGlobalAmbient",
-             "GlobalAmbient"):
-    setattr(flippedDisplay, name, getattr(display, name))
-passed, message = li_testing.compare_images(li_testing.read_png(shot("ParaView_PhongSurface.flipped")), reference)
-print("flipped normals:", message)
-check(not passed, "flipped normals fail the comparison")
+# Small wrong changes fail the same comparison with the baseline.
+li_testing.check_wrong_renders_fail("ParaView_PhongSurface", view, normals, display)
 
 del view
 finish()

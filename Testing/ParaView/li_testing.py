@@ -13,6 +13,7 @@ OUTPUT_DIR = os.environ.get("LOCALILLUMINATION_OUTPUT_DIR", os.getcwd())
 FAIL_DIFFERENCE = 2.0 / 255.0
 MAX_FAILING_FRACTION = 0.0005
 MAX_MEAN_ERROR = 0.25 / 255.0
+SCREENSHOT_SIZE = [300, 300]  # every suite's view and baseline
 
 failures = []
 
@@ -57,6 +58,59 @@ def compare_images(actual, baseline):
 
 def baseline_path(name):
     return os.path.join(SOURCE_DIR, "Data", "Baselines", name + ".png")
+
+
+def screenshot(view, stem):
+    """Renders view and saves it (SCREENSHOT_SIZE) as OUTPUT_DIR/<stem>.png; returns the path."""
+    from paraview import simple
+
+    path = os.path.join(OUTPUT_DIR, stem + ".png")
+    simple.Render(view)
+    simple.SaveScreenshot(path, view, ImageResolution=SCREENSHOT_SIZE)
+    return path
+
+
+def check_wrong_renders_fail(name, view, normals, display, suffix=""):
+    """The check of every render suite (README, Tests): a 5% tint (the display's
+    diffuse and ambient colour 5% less red) and flipped normals (the normals
+    reversed, the polygons not: FlipNormals would reverse both, which two-sided
+    lighting renders the same) each fail the comparison with the committed
+    baseline Data/Baselines/<name>.png. display shows normals (a Surface
+    Normals output) as a Phong Surface in view; the wrong renders are saved as
+    <name>.tint<suffix>.png and <name>.flipped<suffix>.png. Restores the
+    display's colours and visibility afterwards."""
+    from paraview import simple
+
+    path = baseline_path(name)
+    if not check(os.path.exists(path), "missing baseline %s: the wrong renders have nothing to fail" % path):
+        return
+    baseline = read_png(path)
+
+    def fails(kind, what):
+        passed, message = compare_images(read_png(screenshot(view, name + "." + kind + suffix)), baseline)
+        print("%s: %s against %s" % (what, message, path))
+        check(not passed, "%s passes the comparison with the baseline %s" % (what, path))
+
+    colors = {key: list(getattr(display, key)) for key in ("DiffuseColor", "AmbientColor")}
+    for key, color in colors.items():
+        setattr(display, key, [0.95 * color[0]] + color[1:])
+    fails("tint", "a 5% tint (5% less red)")
+    for key, color in colors.items():
+        setattr(display, key, color)
+
+    flipped = simple.Calculator(Input=normals, ResultArrayName="Normals", Function="-Normals", ResultNormals=1)
+    simple.Hide(normals, view)
+    flipped_display = simple.Show(flipped, view)
+    flipped_display.ColorArrayName = ["POINTS", ""]
+    flipped_display.Representation = "Phong Surface"
+    for key in ("DiffuseColor", "AmbientColor", "SpecularColor", "Ambient", "Diffuse", "Specular",
+                "SpecularPower", "PhongShininess", "SpecularModel", "PhongInterpolation", "ClampColor",
+                "UseGlobalAmbient", "GlobalAmbient", "ShaderSpecialization"):
+        setattr(flipped_display, key, getattr(display, key))
+    fails("flipped", "flipped normals")
+    simple.Hide(flipped, view)
+    simple.Delete(flipped)
+    simple.Show(normals, view)
 
 
 def compare_with_baseline(actual_png, name):
