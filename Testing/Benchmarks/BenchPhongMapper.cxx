@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--quick]: frame times of
-// VTK's default mapper, vtkPhongMapper and vtkPhongMapper with
+// BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--rounds N]
+// [--round-frames N] [--lights N,...] [--no-tessellation] [--quick]: frame
+// times of VTK's default mapper, vtkPhongMapper and vtkPhongMapper with
 // specialization off on a 1M-triangle sphere at 1024x1024 for 1 distant, 4,
-// 16 and 64 mixed lights; then per-vertex against per-fragment shading, time
-// and error against the CPU twin, at several tessellations. Not a test: run
-// it under xvfb-run on an otherwise idle machine (llvmpipe renders on the
-// CPU). Writes PREFIX.md and PREFIX.csv when --out is given.
+// 16 and 64 mixed lights (--lights: only those counts); for 1 light, the
+// spread of VTK default / vtkPhongMapper over --rounds rounds of
+// --round-frames frames of each, the two mappers alternating which goes
+// first; then (unless --no-tessellation) per-vertex against per-fragment
+// shading, time and error against the CPU twin, at several tessellations. Not
+// a test: run it under xvfb-run on an otherwise idle machine (llvmpipe renders
+// on the CPU). Writes PREFIX.md and PREFIX.csv when --out is given.
 //
 // --dump-jit DIR MAPPER (MAPPER: specialized, all-features or vtk) renders the
 // 16-light frame with one mapper and writes the process's anonymous executable
@@ -140,7 +144,8 @@ struct Rig
     }
   }
 
-  void Frame()
+  /// Renders one frame from a new view; its time in ms (also kept in `times`).
+  double Frame()
   {
     this->renderer->GetActiveCamera()->Azimuth(0.5); // a new view each frame
     const auto start = std::chrono::steady_clock::now();
@@ -148,24 +153,33 @@ struct Rig
     this->window->WaitForCompletion();
     this->times.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
-
-  double Median()
-  {
-    std::sort(this->times.begin(), this->times.end());
-    return this->times[this->times.size() / 2];
+    return this->times.back();
   }
 };
 
-/// Median frame times of the three mappers, their frames interleaved
-/// (A B C A B C ...) so that a busy machine slows all three alike.
-std::vector<double> MedianFrameMs(vtkPolyData* mesh, int lightCount, int frames)
+double Median(std::vector<double> values)
 {
-  std::vector<std::unique_ptr<Rig>> rigs;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+using Rigs = std::vector<std::unique_ptr<Rig>>;
+
+/// One rig per Mapper, in the enum's order.
+Rigs MakeRigs(vtkPolyData* mesh, int lightCount)
+{
+  Rigs rigs;
   for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures, Mapper::Unlit })
   {
     rigs.push_back(std::make_unique<Rig>(mesh, m, lightCount));
   }
+  return rigs;
+}
+
+/// Median frame times of the mappers, their frames interleaved
+/// (A B C A B C ...) so that a busy machine slows all of them alike.
+std::vector<double> MedianFrameMs(Rigs& rigs, int frames)
+{
   for (int i = 0; i < frames; ++i)
   {
     for (auto& rig : rigs)
@@ -181,9 +195,43 @@ std::vector<double> MedianFrameMs(vtkPolyData* mesh, int lightCount, int frames)
       std::cerr << "  shader builds: " << phong->GetShaderRebuildCount() << " ("
                 << phong->GetShaderSignature() << ")\n";
     }
-    medians.push_back(rig->Median());
+    medians.push_back(Median(rig->times));
   }
   return medians;
+}
+
+/// Each round's median frame time of two mappers: `frames` frames of one,
+/// then `frames` of the other, the first of the pair alternating from round
+/// to round (A B, B A, A B, ...), so that the rounds' ratios show how much the
+/// comparison moves on this machine in this run.
+std::vector<std::pair<double, double>> AlternatingRounds(Rig& a, Rig& b, int rounds, int frames)
+{
+  std::vector<std::pair<double, double>> medians;
+  for (int round = 0; round < rounds; ++round)
+  {
+    std::vector<double> times[2];
+    for (int k = 0; k < 2; ++k)
+    {
+      const int which = (round + k) % 2;
+      Rig& rig = which == 0 ? a : b;
+      for (int i = 0; i < frames; ++i)
+      {
+        times[which].push_back(rig.Frame());
+      }
+    }
+    medians.emplace_back(Median(times[0]), Median(times[1]));
+  }
+  return medians;
+}
+
+/// The q-quantile of `values` (linear interpolation between order statistics).
+double Quantile(std::vector<double> values, double q)
+{
+  std::sort(values.begin(), values.end());
+  const double at = q * static_cast<double>(values.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(at);
+  const std::size_t j = std::min(i + 1, values.size() - 1);
+  return values[i] + (at - static_cast<double>(i)) * (values[j] - values[i]);
 }
 
 /// The mapper --dump-jit names: specialized, all-features or vtk.
@@ -252,7 +300,11 @@ int main(int argc, char* argv[])
 {
   std::string out;
   int frames = 15;
+  int rounds = 9;      // the 1-light comparison's alternating rounds
+  int roundFrames = 5; // frames of each mapper per round
   bool quick = false;
+  bool tessellation = true;
+  std::vector<int> lightCounts{ 1, 4, 16, 64 };
   int theta = 1002; // the frame-time mesh: theta x theta/2 (1002: 998k triangles)
   for (int i = 1; i < argc; ++i)
   {
@@ -268,6 +320,27 @@ int main(int argc, char* argv[])
     else if (arg == "--theta" && i + 1 < argc)
     {
       theta = std::max(8, std::atoi(argv[++i]));
+    }
+    else if (arg == "--rounds" && i + 1 < argc)
+    {
+      rounds = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--round-frames" && i + 1 < argc)
+    {
+      roundFrames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--lights" && i + 1 < argc)
+    {
+      lightCounts.clear();
+      std::istringstream list(argv[++i]);
+      for (std::string count; std::getline(list, count, ',');)
+      {
+        lightCounts.push_back(std::max(1, std::atoi(count.c_str())));
+      }
+    }
+    else if (arg == "--no-tessellation")
+    {
+      tessellation = false;
     }
     else if (Mapper kind = Mapper::Phong;
              arg == "--dump-jit" && i + 2 < argc && MapperFromName(argv[i + 2], kind))
@@ -298,7 +371,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::cerr << "usage: BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--quick] "
+      std::cerr << "usage: BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--rounds N] "
+                   "[--round-frames N] [--lights N,...] [--no-tessellation] [--quick] "
                    "[--dump-shader] [--dump-jit DIR specialized|all-features|vtk]\n";
       return 2;
     }
@@ -307,7 +381,8 @@ int main(int argc, char* argv[])
   const double loadBefore = LoadAverage();
   std::ostringstream md;
   std::ostringstream csv;
-  csv << "table,mapper,lights,theta,phi,triangles,interpolation,ms,mean_error_255,max_error_255\n";
+  csv << "table,mapper,lights,theta,phi,triangles,interpolation,ms,mean_error_255,max_error_255,"
+         "round\n";
 
   // 1. Frame times on a 1M-triangle sphere at 1024x1024.
   vtkNew<vtkSphereSource> source;
@@ -321,17 +396,28 @@ int main(int argc, char* argv[])
     << " interleaved frames, ms)\n\n| lights | VTK default | vtkPhongMapper | specialization off | "
        "all-features / specialized | lighting off | shading cost, all-features / specialized "
        "|\n|---|---|---|---|---|---|---|\n";
-  const std::vector<int> lightCounts =
-    quick ? std::vector<int>{ 1, 16 } : std::vector<int>{ 1, 4, 16, 64 };
+  if (quick)
+  {
+    lightCounts = { 1, 16 };
+  }
+  std::vector<std::pair<double, double>> oneLightRounds; // (VTK default, vtkPhongMapper) ms
   for (int count : lightCounts)
   {
-    const std::vector<double> ms = MedianFrameMs(mesh, count, frames);
+    Rigs rigs = MakeRigs(mesh, count);
+    const std::vector<double> ms = MedianFrameMs(rigs, frames);
     for (Mapper m : { Mapper::Vtk, Mapper::Phong, Mapper::PhongAllFeatures, Mapper::Unlit })
     {
       const double t = ms[static_cast<std::size_t>(m)];
       csv << "frame," << Name(m) << "," << count << "," << theta << "," << theta / 2 << ","
-          << triangles << ",per-fragment," << Fixed(t, 2) << ",,\n";
+          << triangles << ",per-fragment," << Fixed(t, 2) << ",,,\n";
       std::cerr << count << " lights, " << Name(m) << ": " << t << " ms\n";
+    }
+    if (count == 1)
+    {
+      oneLightRounds = AlternatingRounds(*rigs[static_cast<std::size_t>(Mapper::Vtk)],
+        *rigs[static_cast<std::size_t>(Mapper::Phong)],
+        rounds,
+        roundFrames);
     }
     md << "| " << (count == 1 ? "1 distant" : std::to_string(count) + " mixed") << " | "
        << Fixed(ms[0], 1) << " | " << Fixed(ms[1], 1) << " | " << Fixed(ms[2], 1) << " | "
@@ -342,13 +428,47 @@ int main(int argc, char* argv[])
         "shader), the cost of everything but shading: rasterizing ~1M one-pixel triangles on "
         "llvmpipe. *shading cost*: each frame minus that.\n";
 
+  // 1b. The spread of the 1-light comparison, measured in this run.
+  if (!oneLightRounds.empty())
+  {
+    md << "\n## 1 distant light: VTK default / vtkPhongMapper in " << rounds
+       << " alternating rounds (median of " << roundFrames
+       << " frames of each mapper per round, ms)\n\n| round | first | VTK default | "
+          "vtkPhongMapper | VTK default / vtkPhongMapper |\n|---|---|---|---|---|\n";
+    std::vector<double> ratios;
+    for (std::size_t r = 0; r < oneLightRounds.size(); ++r)
+    {
+      const auto [vtk, phong] = oneLightRounds[r];
+      ratios.push_back(vtk / phong);
+      md << "| " << r + 1 << " | " << (r % 2 == 0 ? Name(Mapper::Vtk) : Name(Mapper::Phong))
+         << " | " << Fixed(vtk, 1) << " | " << Fixed(phong, 1) << " | " << Fixed(ratios.back(), 3)
+         << " |\n";
+      for (Mapper m : { Mapper::Vtk, Mapper::Phong })
+      {
+        csv << "round," << Name(m) << ",1," << theta << "," << theta / 2 << "," << triangles
+            << ",per-fragment," << Fixed(m == Mapper::Vtk ? vtk : phong, 2) << ",,," << r + 1
+            << "\n";
+      }
+    }
+    md << "\nRatio over the rounds: median " << Fixed(Quantile(ratios, 0.5), 3)
+       << ", interquartile range " << Fixed(Quantile(ratios, 0.25), 3) << " to "
+       << Fixed(Quantile(ratios, 0.75), 3) << ", min " << Fixed(Quantile(ratios, 0), 3) << ", max "
+       << Fixed(Quantile(ratios, 1), 3)
+       << " (above 1: vtkPhongMapper is faster). The report calls the 1-light target met only "
+          "when the whole interquartile range is at or above 1.\n";
+  }
+
   // 2. Per vertex against per fragment on the analytic sphere, mixed lights.
-  md << "\n## Per-vertex vs per-fragment, mixed scene (8 lights), 512x512, error against the "
-        "CPU twin on pixels >= 2 px inside the silhouette\n\n| tessellation | triangles | "
-        "per-vertex ms | per-vertex mean/max error (1/255) | per-fragment ms | per-fragment "
-        "mean/max error (1/255) |\n|---|---|---|---|---|---|\n";
-  const std::vector<int> thetas =
-    quick ? std::vector<int>{ 16, 64, 256 } : std::vector<int>{ 16, 32, 64, 128, 256, 512, 1024 };
+  const std::vector<int> thetas = !tessellation ? std::vector<int>{}
+    : quick                                     ? std::vector<int>{ 16, 64, 256 }
+            : std::vector<int>{ 16, 32, 64, 128, 256, 512, 1024 };
+  if (!thetas.empty())
+  {
+    md << "\n## Per-vertex vs per-fragment, mixed scene (8 lights), 512x512, error against the "
+          "CPU twin on pixels >= 2 px inside the silhouette\n\n| tessellation | triangles | "
+          "per-vertex ms | per-vertex mean/max error (1/255) | per-fragment ms | per-fragment "
+          "mean/max error (1/255) |\n|---|---|---|---|---|---|\n";
+  }
   for (int theta : thetas)
   {
     std::string cells[2];
@@ -368,7 +488,7 @@ int main(int argc, char* argv[])
       csv << "tessellation,vtkPhongMapper,8," << theta << "," << theta / 2 << ","
           << 2 * theta * (theta / 2 - 1) << "," << (perVertex ? "per-vertex" : "per-fragment")
           << "," << Fixed(e.milliseconds, 2) << "," << Fixed(mean, 3) << "," << Fixed(max, 3)
-          << "\n";
+          << ",\n";
       std::cerr << theta << (perVertex ? " per-vertex: " : " per-fragment: ") << e.ToString()
                 << "\n";
     }
@@ -376,8 +496,15 @@ int main(int argc, char* argv[])
        << Fixed(ms[1], 2) << " | " << cells[1] << " | " << Fixed(ms[0], 2) << " | " << cells[0]
        << " |\n";
   }
+  std::string lightList;
+  for (int count : lightCounts)
+  {
+    lightList += (lightList.empty() ? " --lights " : ",") + std::to_string(count);
+  }
   md << "\nCommand: `xvfb-run -a build/Testing/Benchmarks/BenchPhongMapper --frames " << frames
-     << (quick ? " --quick" : "") << (theta != 1002 ? " --theta " + std::to_string(theta) : "")
+     << " --rounds " << rounds << " --round-frames " << roundFrames
+     << (quick ? " --quick" : lightList) << (tessellation ? "" : " --no-tessellation")
+     << (theta != 1002 ? " --theta " + std::to_string(theta) : "")
      << "`. llvmpipe (Mesa, CPU rendering) under Xvfb, 2 cores; "
      << "1-minute load average " << Fixed(loadBefore, 2) << " before, " << Fixed(LoadAverage(), 2)
      << " after (other jobs share the machine: the three mappers' frames are interleaved so that "

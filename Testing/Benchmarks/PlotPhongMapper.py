@@ -22,7 +22,7 @@ def main(path, out):
         for row in csv.DictReader(f):
             if row["table"] == "frame":
                 frame.setdefault(row["mapper"], []).append((int(row["lights"]), float(row["ms"])))
-            else:
+            elif row["table"] == "tessellation":
                 tess.setdefault(row["interpolation"], []).append(
                     (int(row["theta"]), float(row["ms"]), float(row["max_error_255"]),
                      float(row["mean_error_255"])))
