@@ -20,6 +20,9 @@ def path(name):
 
 
 def read(name):
+    """A benchmark's page, or a line saying it is missing."""
+    if not os.path.exists(path(name)):
+        return "*data missing: the benchmarks wrote no %s.*" % name
     with open(path(name)) as f:
         return f.read()
 
@@ -53,6 +56,32 @@ def fmt(x, digits=3):
     return ("%." + str(digits) + "g") % x
 
 
+def load_csv(name):
+    """The rows of a benchmark's CSV, or [] when the benchmark wrote none."""
+    if not os.path.exists(path(name)):
+        return []
+    with open(path(name), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def target(issue, what, measured, met):
+    lines.append("| %s | %s | %s | %s |" % (issue, what, measured, met))
+
+
+def missing(issue, what, source):
+    """A target whose data is missing is not met, and says so."""
+    target(issue, what, "data missing (%s)" % source, "no")
+
+
+def quantile(values, q):
+    """The q-quantile, interpolated between order statistics as BenchPhongMapper does."""
+    values = sorted(values)
+    at = q * (len(values) - 1)
+    i = int(at)
+    j = min(i + 1, len(values) - 1)
+    return values[i] + (at - i) * (values[j] - values[i])
+
+
 lines = ["# Benchmark report", ""]
 lines.append("Written by `%s` on %s UTC." % (command, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M")))
 lines.append("")
@@ -67,55 +96,92 @@ lines.append("")
 # --- targets --------------------------------------------------------------
 lines += ["## Targets", "", "| issue | target | measured | met |", "| --- | --- | --- | --- |"]
 
-normals = list(csv.DictReader(open(path("SurfaceNormals.csv"))))
+normals = load_csv("SurfaceNormals.csv")
 largest = {}
 for r in normals:
     largest[r["family"]] = max(largest.get(r["family"], 0), int(r["triangles"]))
-plain = {r["mesh"]: float(r["median_ms"]) for r in normals if r["method"].startswith("plain")}
+plain = {r["mesh"]: r for r in normals if r["method"].startswith("plain")}
+normals_reported = set()
 for r in normals:
     if (r["weighting"] == "max" and r["accumulation"] == "double" and r["threads"] == "2"
             and r["method"].startswith("li::PointNormals") and int(r["triangles"]) == largest[r["family"]]
             and r["family"] != "bunny"):
         ms = float(r["median_ms"])
         x_floor = float(r["x_floor"])
-        speedup = plain[r["mesh"]] / ms if r["mesh"] in plain else float("nan")
-        lines.append("| #3 normals | Max on %s (%d triangles), 2 threads: <= 3x floor, >= 2x the plain loop | "
-                     "%s ms: %sx floor, %sx the plain loop | %s |" % (
-                         r["family"], int(r["triangles"]), fmt(ms), fmt(x_floor), fmt(speedup),
-                         "yes" if x_floor <= 3 and speedup >= 2 else "no"))
+        peer = plain.get(r["mesh"])
+        speedup = float(peer["median_ms"]) / ms if peer else float("nan")
+        peer_name = ("the plain loop (%s weighting, %s, %s thread%s)" % (
+            peer["weighting"].lower(), peer["method"].split(", ", 1)[-1], peer["threads"],
+            "" if peer["threads"] == "1" else "s") if peer else "the plain loop (not measured)")
+        normals_reported.add(r["family"])
+        target("#3 normals", "Max (double sums) on %s (%d triangles), 2 threads: <= 3x floor, >= 2x %s" % (
+                   r["family"], int(r["triangles"]), peer_name),
+               "%s ms: %sx floor, %sx the plain loop" % (fmt(ms), fmt(x_floor), fmt(speedup)),
+               "yes" if x_floor <= 3 and speedup >= 2 else "no")
+for family in ("UV sphere", "icosphere", "jittered icosphere"):
+    if family not in normals_reported:
+        missing("#3 normals", "Max on the largest %s, 2 threads: <= 3x floor, >= 2x the plain loop" % family,
+                "no such row in SurfaceNormals.csv")
 
-reflection = json.load(open(path("ReflectionVectors.json")))
-for b in reflection["benchmarks"]:
-    if b.get("run_type") == "aggregate" or "x_floor" not in b:
+reflection = {}
+if os.path.exists(path("ReflectionVectors.json")):
+    for b in json.load(open(path("ReflectionVectors.json")))["benchmarks"]:
+        if b.get("run_type") != "aggregate" and "x_floor" in b:
+            reflection[b["name"].split("/iterations")[0]] = b
+# BenchReflectionVectors' ArgsProduct: points x lights.
+for name in ("%s/%d/%d" % (kind, points, count) for kind in ("ReflectionVectors", "ReflectionOnly")
+             for count in (1, 8) for points in (1 << 20, 1 << 22)):
+    b = reflection.get(name)
+    if b is None:
+        missing("#4 reflection", "%s: <= 2x floor" % name, "not in ReflectionVectors.json")
         continue
-    if b["name"].startswith("Reflection"):
-        lines.append("| #4 reflection | %s: <= 2x floor | %s ms: %sx floor (a re-execution; the first, "
-                     "which allocates the output arrays: %s ms) | %s |" % (
-                         b["name"].split("/iterations")[0], fmt(b["median_ms"]), fmt(b["x_floor"]),
-                         fmt(b.get("first_ms", float("nan"))), "yes" if b["x_floor"] <= 2 else "no"))
+    target("#4 reflection", "%s: <= 2x floor" % name,
+           "%s ms: %sx floor (a re-execution; the first, which allocates the output arrays: %s ms)" % (
+               fmt(b["median_ms"]), fmt(b["x_floor"]), fmt(b.get("first_ms", float("nan")))),
+           "yes" if b["x_floor"] <= 2 else "no")
 
-mapper = list(csv.DictReader(open(path("PhongMapper.csv"))))
-frames = {}
+mapper = load_csv("PhongMapper.csv")
+frames, rounds = {}, {}
 for r in mapper:
     if r["table"] == "frame":
         frames[(r["mapper"], r["lights"])] = float(r["ms"])
+    elif r["table"] == "round" and r["lights"] == "1":
+        rounds.setdefault(r["round"], {})[r["mapper"]] = float(r["ms"])
+ratios = [m["VTK default"] / m["vtkPhongMapper"] for m in rounds.values()
+          if "VTK default" in m and "vtkPhongMapper" in m]
+one_light = "1 distant light: no slower than VTK's default mapper (VTK default / vtkPhongMapper >= 1 beyond the noise)"
 vtk1, phong1 = frames.get(("VTK default", "1")), frames.get(("vtkPhongMapper", "1"))
-if vtk1 and phong1:
-    lines.append("| #5 mapper | 1 distant light: no slower than VTK's default mapper | %s vs %s ms (%sx) | %s |" % (
-        fmt(phong1), fmt(vtk1), fmt(vtk1 / phong1), "yes" if phong1 <= vtk1 * 1.02 else "no"))
+if ratios:
+    low, median, high = (quantile(ratios, q) for q in (0.25, 0.5, 0.75))
+    medians = " (medians of the interleaved frames: %s vs %s ms)" % (fmt(phong1), fmt(vtk1)) if vtk1 and phong1 else ""
+    target("#5 mapper", one_light,
+           "ratio %s, interquartile range %s to %s over %d alternating rounds%s" % (
+               fmt(median), fmt(low), fmt(high), len(ratios), medians),
+           "yes" if low >= 1 else "no" if high < 1 else "within noise")
+else:
+    missing("#5 mapper", one_light, "no 1-light rounds in PhongMapper.csv")
+sixteen = "16 mixed lights: specialized >= 1.5x faster than all-features"
 spec16, all16 = frames.get(("vtkPhongMapper", "16")), frames.get(("vtkPhongMapper specialization off", "16"))
 if spec16 and all16:
-    lines.append("| #5 mapper | 16 mixed lights: specialized >= 1.5x faster than all-features | %s vs %s ms "
-                 "(%sx) | %s |" % (fmt(spec16), fmt(all16), fmt(all16 / spec16),
-                                   "yes" if all16 / spec16 >= 1.5 else "no"))
+    target("#5 mapper", sixteen, "%s vs %s ms (%sx)" % (fmt(spec16), fmt(all16), fmt(all16 / spec16)),
+           "yes" if all16 / spec16 >= 1.5 else "no")
+else:
+    missing("#5 mapper", sixteen, "no 16-light frames in PhongMapper.csv")
 lines.append("")
-lines.append("The 1-light comparison allows 2% for timing noise (interleaved frames, median).")
+lines.append("The 1-light target is judged on the spread measured in the same run: BenchPhongMapper renders "
+             "alternating rounds of the two mappers (which goes first alternates) and takes each round's ratio. "
+             "Met when the whole interquartile range of those ratios is at or above 1; \"within noise\" when "
+             "it contains 1; \"no\" when it lies below 1.")
 lines.append("")
 if os.path.exists(path("PhongMapperJit.md")):
     lines.append("What llvmpipe runs for the 16-light frame (`bash Scripts/llvmpipe-jit.sh`, the largest compiled "
                  "function of each mapper, its fragment shader):")
     lines.append("")
     lines.append(read("PhongMapperJit.md").strip())
+    lines.append("")
+    lines.append("These count compiled code, not work per fragment: the all-features shader is one loop over the "
+                 "lights, whose body (counted once here) runs once per light, 16 times in this frame, while the "
+                 "specialized shader and VTK's repeat each light's code, so their counts include every light.")
     lines.append("")
     lines.append("llvmpipe executes both sides of every branch under a lane mask, so the all-features shader pays "
                  "for the position, attenuation and cone code of every light: that is what specialization removes, "
@@ -130,8 +196,11 @@ lines.append("Peer time / ours (above 1: ours is faster), largest meshes; from t
 lines.append("")
 text = read("SurfaceNormals.md")
 start = text.find("## Speed-up of li::PointNormals Max")
-end = text.find("## ", start + 3)
-lines.append(demote(text[start:end].strip()))
+if start < 0:
+    lines.append("*data missing: no speed-up table in SurfaceNormals.md.*")
+else:
+    end = text.find("## ", start + 3)
+    lines.append(demote(text[start:end].strip()))
 lines.append("")
 lines.append("### Phong mapper against VTK's default mapper (frame time, 1M triangles at 1024x1024)")
 lines.append("")
