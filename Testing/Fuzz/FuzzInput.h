@@ -10,6 +10,7 @@
 #ifndef LI_FUZZ_INPUT_H
 #define LI_FUZZ_INPUT_H
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -100,6 +101,26 @@ public:
   {
     const double v = this->Plausible();
     return v >= -4.0 && v <= 4.0 ? (v < 0 ? -v : v) * scale / 4.0 : v;
+  }
+
+  /**
+   * Three Plausible() values in input order. Read them this way, never as the
+   * three arguments of one call: C++ leaves the order in which arguments are
+   * evaluated open (GCC goes last to first, Clang first to last), so such a
+   * vector would decode mirrored in the GCC replay of a finding of the Clang
+   * fuzzer. (A braced list is evaluated in order.)
+   */
+  std::array<double, 3> Plausible3()
+  {
+    return { this->Plausible(), this->Plausible(), this->Plausible() };
+  }
+
+  /// Three PlausibleNonNegative(scale) values in input order.
+  std::array<double, 3> PlausibleNonNegative3(double scale = 1.0)
+  {
+    return { this->PlausibleNonNegative(scale),
+      this->PlausibleNonNegative(scale),
+      this->PlausibleNonNegative(scale) };
   }
 
 private:

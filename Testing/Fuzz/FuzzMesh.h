@@ -45,7 +45,7 @@ inline vtkSmartPointer<vtkPolyData> DecodeMesh(FuzzInput& in, bool withNormals)
   points->SetNumberOfPoints(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    points->SetPoint(i, in.Plausible(), in.Plausible(), in.Plausible());
+    points->SetPoint(i, in.Plausible3().data());
   }
   poly->SetPoints(points);
   vtkNew<vtkCellArray> cells[4]; // verts, lines, polys, strips
@@ -92,7 +92,7 @@ inline vtkSmartPointer<vtkPolyData> DecodeMesh(FuzzInput& in, bool withNormals)
     normals->SetNumberOfTuples(n);
     for (vtkIdType i = 0; i < n; ++i)
     {
-      normals->SetTuple3(i, in.Plausible(), in.Plausible(), in.Plausible());
+      normals->SetTuple(i, in.Plausible3().data());
     }
     poly->GetPointData()->SetNormals(normals);
   }

@@ -13,6 +13,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,12 +32,14 @@ using Vec = li::Vec3<double>;
 
 Vec Vector(FuzzInput& in)
 {
-  return Vec(in.Plausible(), in.Plausible(), in.Plausible());
+  const std::array<double, 3> v = in.Plausible3();
+  return Vec(v[0], v[1], v[2]);
 }
 
 Vec Colour(FuzzInput& in)
 {
-  return Vec(in.PlausibleNonNegative(), in.PlausibleNonNegative(), in.PlausibleNonNegative());
+  const std::array<double, 3> v = in.PlausibleNonNegative3();
+  return Vec(v[0], v[1], v[2]);
 }
 
 bool Finite(const Vec& v)
@@ -59,8 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     light.specular = Colour(in);
     light.position = Vector(in);
     light.direction = Vector(in);
-    light.attenuation =
-      Vec(in.PlausibleNonNegative(), in.PlausibleNonNegative(), in.PlausibleNonNegative());
+    light.attenuation = Colour(in); // three non-negative values
     light.cosCutoff = in.PlausibleNonNegative();
     light.spotExponent = in.PlausibleNonNegative(128);
     // The model's contract: only validated lights are shaded with.

@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,9 +70,8 @@ void Run(FuzzInput& in)
   std::vector<li::Vec3<P>> points(numPoints);
   for (auto& p : points)
   {
-    p = li::Vec3<P>(static_cast<P>(in.Plausible()),
-      static_cast<P>(in.Plausible()),
-      static_cast<P>(in.Plausible()));
+    const std::array<double, 3> v = in.Plausible3();
+    p = li::Vec3<P>(static_cast<P>(v[0]), static_cast<P>(v[1]), static_cast<P>(v[2]));
   }
   std::vector<std::int64_t> offsets{ 0 };
   std::vector<std::int64_t> connectivity;

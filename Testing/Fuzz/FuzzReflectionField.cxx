@@ -13,6 +13,7 @@
 #include "li/ReflectionVectors.h"
 #include "li/Vector.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -119,6 +120,13 @@ void CheckCosine(T c, std::size_t i)
 }
 
 template<typename T>
+li::Vec3<T> Vector(FuzzInput& in)
+{
+  const std::array<double, 3> v = in.Plausible3();
+  return li::Vec3<T>(static_cast<T>(v[0]), static_cast<T>(v[1]), static_cast<T>(v[2]));
+}
+
+template<typename T>
 void Run(FuzzInput& in)
 {
   const std::size_t n = in.Below(600);
@@ -132,19 +140,14 @@ void Run(FuzzInput& in)
   for (auto& light : lights)
   {
     light.distant = in.Bool();
-    light.position = li::Vec3<T>(static_cast<T>(in.Plausible()),
-      static_cast<T>(in.Plausible()),
-      static_cast<T>(in.Plausible()));
+    light.position = Vector<T>(in);
     // A distant light's direction is a unit vector (the filter normalizes it).
-    const li::NormalResult<T> d = li::SafeNormalize(li::Vec3<T>(static_cast<T>(in.Plausible()),
-      static_cast<T>(in.Plausible()),
-      static_cast<T>(in.Plausible())));
+    const li::NormalResult<T> d = li::SafeNormalize(Vector<T>(in));
     light.toLight = d.Ok() ? d.normal : li::Vec3<T>(T(0), T(0), T(1));
   }
   li::ReflectionScene<T> scene;
   scene.parallel = in.Bool();
-  scene.eye = li::Vec3<T>(
-    static_cast<T>(in.Plausible()), static_cast<T>(in.Plausible()), static_cast<T>(in.Plausible()));
+  scene.eye = Vector<T>(in);
   const li::NormalResult<T> e = li::SafeNormalize(scene.eye);
   scene.toEye = e.Ok() ? e.normal : li::Vec3<T>(T(0), T(0), T(1));
 

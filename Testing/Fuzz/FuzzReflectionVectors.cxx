@@ -36,14 +36,19 @@ vtkSmartPointer<vtkLightCollection> DecodeLights(FuzzInput& in)
     vtkNew<vtkLight> light;
     light->SetLightType(1 + static_cast<int>(in.Below(3))); // head, camera, scene
     light->SetPositional(in.Bool());
-    light->SetPosition(in.Plausible(), in.Plausible(), in.Plausible());
-    light->SetFocalPoint(in.Plausible(), in.Plausible(), in.Plausible());
+    // Every value read in input order (see FuzzInput::Plausible3).
+    light->SetPosition(in.Plausible3().data());
+    light->SetFocalPoint(in.Plausible3().data());
     light->SetConeAngle(in.Bool() ? 90.0 * in.PlausibleNonNegative() : in.Plausible() * 30);
     light->SetExponent(in.Plausible() * 16);
-    light->SetAttenuationValues(
-      in.PlausibleNonNegative(), in.PlausibleNonNegative(), in.Plausible());
-    light->SetAmbientColor(in.PlausibleNonNegative(), 0.1, in.PlausibleNonNegative());
-    light->SetDiffuseColor(in.PlausibleNonNegative(), 1, in.Plausible());
+    const double attenuation[3] = {
+      in.PlausibleNonNegative(), in.PlausibleNonNegative(), in.Plausible()
+    };
+    light->SetAttenuationValues(attenuation);
+    const double ambient[3] = { in.PlausibleNonNegative(), 0.1, in.PlausibleNonNegative() };
+    light->SetAmbientColor(ambient);
+    const double diffuse[3] = { in.PlausibleNonNegative(), 1, in.Plausible() };
+    light->SetDiffuseColor(diffuse);
     light->SetSpecularColor(1, in.PlausibleNonNegative(), 1);
     light->SetIntensity(in.Byte() < 240 ? 1.0 : in.Plausible());
     light->SetSwitch(in.Byte() < 230);

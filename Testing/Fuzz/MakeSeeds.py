@@ -5,11 +5,7 @@ fuzz target, regressions/<target>/seed-*, in the byte format FuzzInput.h
 decodes (FuzzMesh.h for the VTK targets). CTest replays them with the past
 findings (Fuzz.<target>.Regressions) and Scripts/fuzz.sh starts from them.
 Each seed takes its target's main path on a small valid scene, with one or
-two bad elements the target must count. The targets read a vector's three
-components as the arguments of one call, whose order of evaluation C++
-leaves open (GCC reads them last to first, Clang first to last): a compiler
-may see every vector mirrored (x and z swapped), and each scene is chosen to
-take the same path either way.
+two bad elements the target must count:
 
 - FuzzPointNormals: a closed octahedron (float points, Max weighting, double
   sums), a lone point and a degenerate face.
