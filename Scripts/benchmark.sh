@@ -4,8 +4,9 @@
 # its table (and plot) into Testing/Benchmarks/, and write the one report
 # Testing/Benchmarks/REPORT.md (targets, peers' ratios, time-against-error
 # plots, machine). The surface-normals benchmark (ours against VTK, VTK-m,
-# Open3D and a plain loop) takes about 5 minutes on 2 cores, the whole script
-# about 10. Timings are only as good as the machine is idle. BUILD_DIR
+# Open3D and a plain loop) takes about 5 minutes on 2 cores, its defaults
+# section (CGAL's meshes, against an optimized VTK 9.1) a few more, the whole
+# script about 15. Timings are only as good as the machine is idle. BUILD_DIR
 # defaults to ./build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -21,14 +22,52 @@ if ! dpkg-query -W -f='${Status}' libopen3d-dev 2>/dev/null | grep -q "install o
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
       libopen3d-dev >/dev/null; } || echo "benchmark: libopen3d-dev unavailable, Open3D skipped"
 fi
+
+# The defaults section's peer and meshes (issue #13), before configuring so
+# CMake finds them: Debian's optimized VTK 9.1 runtime (installs beside
+# ParaView) and TBB's headers; libvtk9-dev's headers unpacked into the build
+# tree (the package itself conflicts with paraview-dev); CGAL's real meshes
+# from libcgal-demo, unpacked, not installed. Each step is skipped when done.
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo=sudo
+missing=()
+for p in libvtk9.1 libtbb-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "benchmark: installing ${missing[*]} (the optimized VTK 9.1 peer)"
+  { $sudo apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+      "${missing[@]}" >/dev/null; } || echo "benchmark: ${missing[*]} unavailable, VTK 9.1 peer skipped"
+fi
+deps="$build/_deps"
+mkdir -p "$deps"
+if [ ! -f "$deps/libvtk9-dev/usr/include/vtk-9.1/vtkPolyDataNormals.h" ] &&
+  dpkg-query -W -f='${Status}' libvtk9.1 2>/dev/null | grep -q "install ok installed"; then
+  echo "benchmark: unpacking libvtk9-dev's headers into $deps/libvtk9-dev"
+  version=$(dpkg-query -W -f='${Version}' libvtk9.1)
+  { (cd "$deps" && rm -f libvtk9-dev_*.deb && apt-get download -q "libvtk9-dev=$version" 2>/dev/null) &&
+    dpkg -x "$deps"/libvtk9-dev_*.deb "$deps/libvtk9-dev"; } ||
+    echo "benchmark: libvtk9-dev unavailable, VTK 9.1 peer skipped"
+fi
+meshes="$build/Testing/Benchmarks/meshes"
+if [ ! -f "$meshes/refined_elephant.off" ]; then
+  echo "benchmark: unpacking CGAL's meshes (libcgal-demo) into $meshes"
+  mkdir -p "$meshes"
+  { (cd "$deps" && rm -f libcgal-demo_*.deb && apt-get download -q libcgal-demo 2>/dev/null) &&
+    dpkg -x "$deps"/libcgal-demo_*.deb "$deps/libcgal-demo" &&
+    tar xzf "$deps/libcgal-demo/usr/share/doc/libcgal-dev/data.tar.gz" -C "$meshes" \
+      --strip-components=2 --wildcards 'data/meshes/*.off'; } ||
+    echo "benchmark: libcgal-demo unavailable, the defaults section runs the spheres only"
+fi
 "$here/Scripts/setup.sh" "$build"
 
 out="$here/Testing/Benchmarks/SurfaceNormals"
 "$build/Testing/Benchmarks/BenchSurfaceNormals" --out "$out" \
-  --bunny "$here/Data/Meshes/bunny.vtk" --command "bash Scripts/benchmark.sh"
+  --bunny "$here/Data/Meshes/bunny.vtk" --meshes "$meshes" --command "bash Scripts/benchmark.sh"
 # Debian's python3 (python3-matplotlib from setup.sh), not a python3 on PATH.
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotSurfaceNormals.py" "$out.csv" "$out.png"
-echo "benchmark: $out.md, $out.csv, $out.png"
+echo "benchmark: $out.md, $out.csv, $out.png, ${out}Defaults.md, ${out}Defaults.csv"
 
 # Reflection vectors and the CPU Phong twin against the memory floor: medians
 # of re-executions (the filters reuse their output arrays), and the first
@@ -47,4 +86,4 @@ xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMap
 bash "$here/Scripts/llvmpipe-jit.sh" "$build" >"$here/Testing/Benchmarks/PhongMapperJit.md" ||
   echo "(Scripts/llvmpipe-jit.sh needs Linux, x86-64, llvmpipe and objdump)" >"$here/Testing/Benchmarks/PhongMapperJit.md"
 /usr/bin/python3 "$here/Testing/Benchmarks/Report.py" "$here/Testing/Benchmarks" "bash Scripts/benchmark.sh"
-echo "benchmark: Testing/Benchmarks/REPORT.md (and {SurfaceNormals,ReflectionVectors,PhongMapper,PhongMapperJit}.md)"
+echo "benchmark: Testing/Benchmarks/REPORT.md (and {SurfaceNormals,SurfaceNormalsDefaults,ReflectionVectors,PhongMapper,PhongMapperJit}.md)"

@@ -78,6 +78,41 @@ Timing TimeCalls(F&& f, int runs, double minSampleMs = 20.0, double skipWarmupMs
   return timing;
 }
 
+/**
+ * Times re-executions one by one: calls prepare() then run() once untimed
+ * (warm-up), then `runs` times prepare() untimed and run() timed; the median
+ * and minimum of the run() times. prepare() is where a benchmark marks what
+ * changed (Modified() on a filter or its input, moved points) so that run()
+ * re-executes. A warm-up longer than skipWarmupMs counts as the first sample
+ * instead (pass a huge value for code whose first execution differs, e.g.
+ * allocates or fills a cache).
+ */
+template<typename P, typename R>
+Timing TimeReexecutions(P&& prepare, R&& run, int runs, double skipWarmupMs = 1e300)
+{
+  prepare();
+  const double t0 = NowMs();
+  run();
+  const double warm = NowMs() - t0;
+  std::vector<double> samples;
+  if (warm >= skipWarmupMs)
+  {
+    samples.push_back(warm);
+  }
+  while (static_cast<int>(samples.size()) < runs)
+  {
+    prepare();
+    const double s = NowMs();
+    run();
+    samples.push_back(NowMs() - s);
+  }
+  Timing timing;
+  timing.runs = runs;
+  timing.medianMs = Median(samples);
+  timing.minMs = *std::min_element(samples.begin(), samples.end());
+  return timing;
+}
+
 struct TriadResult
 {
   double bestGBs = 0;   ///< best repetition (STREAM's convention)

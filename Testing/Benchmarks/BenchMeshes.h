@@ -2,7 +2,9 @@
 /**
  * @file BenchMeshes.h
  * @brief Benchmark meshes without VTK: a seamless UV sphere, a geodesic
- * icosphere, a jittered icosphere and a reader for the legacy-VTK bunny.
+ * icosphere, a jittered icosphere, a reader for the legacy-VTK bunny, an OFF
+ * reader (CGAL's meshes) and a binary dump that hands a mesh to a peer
+ * process.
  *
  * Every sphere is the unit sphere centred at the origin, so the analytic
  * normal of a point p is p/|p|. Triangles are oriented outwards. Cells use
@@ -13,7 +15,8 @@
  * "uv:R" (R latitude rings, 2R meridians: 4R^2 triangles), "ico:F" (icosahedron
  * with every edge cut into F segments: 20F^2 triangles), "jitter:F" (ico:F with
  * every vertex moved a quarter of the mean edge length in a random tangent
- * direction, fixed seed, then reprojected onto the sphere), "file:PATH".
+ * direction, fixed seed, then reprojected onto the sphere), "file:PATH" (legacy
+ * VTK), "off:PATH" (OFF), "raw:PATH" (WriteRaw's dump).
  */
 #ifndef LI_BENCH_MESHES_H
 #define LI_BENCH_MESHES_H
@@ -23,10 +26,12 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <fstream>
 #include <map>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -339,6 +344,152 @@ inline Mesh ReadLegacyVtkPolyData(const std::string& path, const std::string& fa
   return mesh;
 }
 
+/**
+ * Reads an OFF file (Object File Format, as CGAL's data/meshes): the keyword
+ * OFF (or COFF, NOFF, CNOFF: per-vertex extras after x y z are skipped), the
+ * counts "nv nf ne" on the keyword's line or the next, nv points (x y z
+ * first on each line), then nf polygons "k i0 .. ik-1" of any size (extras
+ * after the ids, e.g. a colour, skipped). '#' starts a comment; blank lines are
+ * skipped. Points are read as float, as the VTK peers use them.
+ */
+inline Mesh ReadOff(const std::string& path, const std::string& family)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw std::runtime_error("cannot open " + path);
+  }
+  std::string line;
+  std::size_t lineNumber = 0;
+  // The next line with content, comment stripped, as a stream.
+  auto next = [&](std::istringstream& words) -> bool
+  {
+    while (std::getline(in, line))
+    {
+      ++lineNumber;
+      const auto hash = line.find('#');
+      if (hash != std::string::npos)
+      {
+        line.erase(hash);
+      }
+      if (line.find_first_not_of(" \t\r") != std::string::npos)
+      {
+        words.clear();
+        words.str(line);
+        return true;
+      }
+    }
+    return false;
+  };
+  auto fail = [&](const std::string& what)
+  { return std::runtime_error(path + ":" + std::to_string(lineNumber) + ": " + what); };
+
+  std::istringstream words;
+  std::string keyword;
+  if (!next(words) || !(words >> keyword) || keyword.size() < 3 ||
+    keyword.compare(keyword.size() - 3, 3, "OFF") != 0 ||
+    keyword.find_first_not_of("CNOF") != std::string::npos)
+  {
+    throw fail("not an OFF file (OFF, COFF, NOFF or CNOFF expected)");
+  }
+  long long nv = -1, nf = -1;
+  if (!(words >> nv))
+  {
+    if (!next(words) || !(words >> nv))
+    {
+      throw fail("no counts");
+    }
+  }
+  if (!(words >> nf) || nv < 0 || nf < 0)
+  {
+    throw fail("bad counts");
+  }
+  Mesh mesh;
+  mesh.spec = "off:" + path;
+  mesh.family = family;
+  mesh.points.resize(static_cast<std::size_t>(nv));
+  for (auto& q : mesh.points)
+  {
+    if (!next(words) || !(words >> q.x >> q.y >> q.z))
+    {
+      throw fail("bad point");
+    }
+  }
+  mesh.offsets.reserve(static_cast<std::size_t>(nf) + 1);
+  mesh.connectivity.reserve(3 * static_cast<std::size_t>(nf));
+  for (long long c = 0; c < nf; ++c)
+  {
+    long long k = 0;
+    if (!next(words) || !(words >> k) || k < 0)
+    {
+      throw fail("bad polygon");
+    }
+    for (long long j = 0; j < k; ++j)
+    {
+      std::int64_t id = 0;
+      if (!(words >> id))
+      {
+        throw fail("polygon with fewer ids than its size");
+      }
+      if (id < 0 || id >= nv)
+      {
+        throw fail("point id out of range");
+      }
+      mesh.connectivity.push_back(id);
+    }
+    mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
+  }
+  return mesh;
+}
+
+/**
+ * A binary dump of a mesh for a peer process: the family as one line, then
+ * point count, cell count, connectivity size (uint64 each), the float points,
+ * the int64 offsets and connectivity, in native byte order. ReadRaw reads it
+ * back (spec "raw:PATH").
+ */
+inline void WriteRaw(const Mesh& mesh, const std::string& path)
+{
+  std::ofstream out(path, std::ios::binary);
+  const std::uint64_t sizes[3] = { mesh.points.size(), mesh.Cells(), mesh.connectivity.size() };
+  out << mesh.family << "\n";
+  out.write(reinterpret_cast<const char*>(sizes), sizeof sizes);
+  out.write(reinterpret_cast<const char*>(mesh.points.data()),
+    static_cast<std::streamsize>(sizeof(glm::vec3) * mesh.points.size()));
+  out.write(reinterpret_cast<const char*>(mesh.offsets.data()),
+    static_cast<std::streamsize>(sizeof(std::int64_t) * mesh.offsets.size()));
+  out.write(reinterpret_cast<const char*>(mesh.connectivity.data()),
+    static_cast<std::streamsize>(sizeof(std::int64_t) * mesh.connectivity.size()));
+  if (!out)
+  {
+    throw std::runtime_error("cannot write " + path);
+  }
+}
+
+inline Mesh ReadRaw(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  Mesh mesh;
+  mesh.spec = "raw:" + path;
+  std::getline(in, mesh.family);
+  std::uint64_t sizes[3] = { 0, 0, 0 };
+  in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
+  mesh.points.resize(sizes[0]);
+  mesh.offsets.resize(sizes[1] + 1);
+  mesh.connectivity.resize(sizes[2]);
+  in.read(reinterpret_cast<char*>(mesh.points.data()),
+    static_cast<std::streamsize>(sizeof(glm::vec3) * mesh.points.size()));
+  in.read(reinterpret_cast<char*>(mesh.offsets.data()),
+    static_cast<std::streamsize>(sizeof(std::int64_t) * mesh.offsets.size()));
+  in.read(reinterpret_cast<char*>(mesh.connectivity.data()),
+    static_cast<std::streamsize>(sizeof(std::int64_t) * mesh.connectivity.size()));
+  if (!in)
+  {
+    throw std::runtime_error("cannot read " + path);
+  }
+  return mesh;
+}
+
 /// Builds the mesh a spec names (see the file comment).
 inline Mesh MakeMesh(const std::string& spec)
 {
@@ -360,6 +511,14 @@ inline Mesh MakeMesh(const std::string& spec)
   if (kind == "file")
   {
     return ReadLegacyVtkPolyData(arg, "bunny");
+  }
+  if (kind == "off")
+  {
+    return ReadOff(arg, "OFF mesh");
+  }
+  if (kind == "raw")
+  {
+    return ReadRaw(arg);
   }
   throw std::runtime_error("unknown mesh spec " + spec);
 }

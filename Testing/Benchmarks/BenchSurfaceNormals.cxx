@@ -1,17 +1,29 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Point normals: time against accuracy, ours against VTK, VTK-m, Open3D and a
-// plain loop, with the memory floor from a triad measured in the same run.
+// plain loop, with the memory floor from a triad measured in the same run;
+// then the defaults section: vtkSurfaceNormals with its defaults (splitting,
+// consistency) on CGAL's real meshes and vtkSphereSource spheres, against its
+// kernel, a topology bound, ParaView's VTK and an optimized VTK 9.1.
 //
 // Usage: BenchSurfaceNormals [--out PREFIX] [--bunny PATH] [--quick]
 //                            [--mesh SPEC]... [--ours-only] [--command TEXT]
-// Writes PREFIX.md and PREFIX.csv (default ./SurfaceNormals); --quick runs
-// the 10k and 100k meshes only, --mesh only the meshes named (specs as in
+//                            [--defaults-only] [--meshes DIR]
+//                            [--defaults-mesh NAME]... [--no-defaults]
+// Writes PREFIX.md and PREFIX.csv (default ./SurfaceNormals), and the defaults
+// section's PREFIXDefaults.md and PREFIXDefaults.csv; --quick runs the 10k
+// and 100k meshes only, --mesh only the meshes named (specs as in
 // BenchMeshes.h, e.g. ico:224), --ours-only skips Open3D, VTK and VTK-m;
-// --command is the command the Markdown names.
+// --command is the command the Markdown names. --defaults-only runs only the
+// defaults section, --no-defaults skips it; --meshes is the folder of CGAL's
+// OFF files (default: the build tree's, where Scripts/benchmark.sh extracts
+// them), --defaults-mesh runs only the defaults meshes named (e.g. armadillo,
+// "sphere 1416x1416" or sphere1416).
 // Scripts/benchmark.sh runs it and plots.
 #include "BenchHarness.h"
 #include "BenchMeshes.h"
+#include "BenchVtkMesh.h"
 
+#include "li/MeshTopology.h"
 #include "li/SurfaceNormals.h"
 
 #include "vtkCallbackCommand.h"
@@ -26,6 +38,8 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkSurfaceNormals.h"
 #include "vtkTriangleMeshPointNormals.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkVersion.h"
@@ -45,9 +59,11 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/utsname.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 namespace
@@ -172,31 +188,6 @@ void PlainAreaWeighted(const bench::Mesh& m, std::vector<glm::vec3>& out)
       n /= len;
     }
   }
-}
-
-/// A vtkPolyData over the mesh's arrays, without copies.
-vtkSmartPointer<vtkPolyData> WrapMesh(bench::Mesh& m)
-{
-  vtkNew<vtkFloatArray> coords;
-  coords->SetNumberOfComponents(3);
-  coords->SetArray(reinterpret_cast<float*>(m.points.data()),
-    static_cast<vtkIdType>(3 * m.points.size()),
-    /*save=*/1);
-  vtkNew<vtkPoints> points;
-  points->SetData(coords);
-  vtkNew<vtkTypeInt64Array> offsets, connectivity;
-  static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "64-bit ids");
-  offsets->SetArray(
-    reinterpret_cast<vtkTypeInt64*>(m.offsets.data()), static_cast<vtkIdType>(m.offsets.size()), 1);
-  connectivity->SetArray(reinterpret_cast<vtkTypeInt64*>(m.connectivity.data()),
-    static_cast<vtkIdType>(m.connectivity.size()),
-    1);
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
 }
 
 /// Counts the ErrorEvents of a filter (VTK-m errors, bad input).
@@ -364,7 +355,7 @@ public:
     }
 
     // VTK and VTK-m filters (vtkSMPTools' default Sequential backend: 1 thread).
-    vtkSmartPointer<vtkPolyData> input = WrapMesh(mesh);
+    vtkSmartPointer<vtkPolyData> input = bench::WrapMesh(mesh);
     auto runVtk = [&](const std::string& method,
                     const std::string& weighting,
                     vtkPolyDataAlgorithm* filter,
@@ -778,6 +769,647 @@ private:
   }
 };
 
+// ---------------------------------------------------------------- defaults
+// The filter as users get it: vtkSurfaceNormals with its defaults (Max
+// weighting, Splitting at 30 degrees, Consistency on) on real meshes, against
+// its own kernel, a topology bound and vtkPolyDataNormals in two builds.
+
+const char* const kVtk91Build = "Debian's VTK 9.1 (libvtk9.1), optimized build";
+
+/// Rows of the defaults section, one per method (and thread count) and mesh.
+struct DefaultsRow
+{
+  std::string mesh, source;                            ///< name; where it comes from
+  std::size_t polygons = 0, triangles = 0, points = 0; ///< triangles: sum of (size - 2)
+  std::size_t boundaryEdges = 0, manifoldEdges = 0, nonManifoldEdges = 0;
+  /// defaults, kernel, moved, topology, vtk92, vtk91
+  std::string key, method, build;
+  unsigned threads = 1;
+  bench::Timing time;
+  long long outputPoints = -1, outputPolys = -1;
+  long long degenerate = -1; ///< ours: vtkSurfaceNormals::GetNumberOfDegenerateCells()
+  long long noNormal = -1;   ///< ours: GetNumberOfPointsWithoutNormal()
+  int warnings = 0;          ///< ours: vtkWarnings during the row's executions (not printed)
+  std::string status = "ok";
+};
+
+/// Counts the WarningEvents of the filters it is attached to; an observed
+/// warning is not printed (ours warns on every execution of a mesh with
+/// degenerate polygons).
+struct WarningCounter
+{
+  int count = 0;
+  std::string first;
+  vtkNew<vtkCallbackCommand> command;
+  WarningCounter()
+  {
+    this->command->SetClientData(this);
+    this->command->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* message)
+      {
+        auto* self = static_cast<WarningCounter*>(client);
+        if (self->count++ == 0 && message)
+        {
+          self->first = static_cast<const char*>(message);
+        }
+      });
+  }
+  void Attach(vtkObject* filter) { filter->AddObserver(vtkCommand::WarningEvent, this->command); }
+};
+
+/**
+ * The topology bound: what the defaults path cannot avoid doing once per
+ * change of the cells, i.e. building the mesh's edge structure, nothing else.
+ * Today that is li::PolygonTopology (the point-to-cells links that every
+ * edge query intersects). Median ms of `runs` constructions after a warm-up.
+ */
+double TopologyBoundMs(const bench::Mesh& mesh, int runs)
+{
+  const li::PolygonCells cells{ li::Span<const std::int64_t>(mesh.offsets),
+    li::Span<const std::int64_t>(mesh.connectivity) };
+  std::size_t sink = 0;
+  const bench::Timing t = bench::TimeReexecutions([] {},
+    [&]
+    {
+      const li::PolygonTopology topology(mesh.points.size(), cells);
+      sink += topology.NumberOfCells();
+    },
+    runs);
+  volatile std::size_t keep = sink; // the constructions are observable
+  (void)keep;
+  return t.medianMs;
+}
+
+/// Undirected edges by the number of polygons that use them (a polygon's
+/// repeated consecutive points make no edge), from a sort of the edge keys.
+void CountEdges(const bench::Mesh& mesh, DefaultsRow& row)
+{
+  std::vector<std::pair<std::int64_t, std::int64_t>> edges;
+  edges.reserve(mesh.connectivity.size());
+  for (std::size_t c = 0; c < mesh.Cells(); ++c)
+  {
+    const std::int64_t begin = mesh.offsets[c], end = mesh.offsets[c + 1];
+    for (std::int64_t k = begin; k < end; ++k)
+    {
+      const std::int64_t a = mesh.connectivity[k];
+      const std::int64_t b = mesh.connectivity[k + 1 < end ? k + 1 : begin];
+      if (a != b)
+      {
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    (j - i == 1 ? row.boundaryEdges : (j - i == 2 ? row.manifoldEdges : row.nonManifoldEdges))++;
+    i = j;
+  }
+}
+
+/// vtkSphereSource's sphere as a benchmark mesh (float points, its triangles).
+bench::Mesh VtkSphere(int resolution)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(resolution);
+  source->SetPhiResolution(resolution);
+  source->Update();
+  vtkPolyData* pd = source->GetOutput();
+  bench::Mesh mesh;
+  mesh.spec = "vtkSphereSource:" + std::to_string(resolution);
+  mesh.family = "vtkSphereSource";
+  mesh.points.resize(static_cast<std::size_t>(pd->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    mesh.points[i] = glm::vec3(p[0], p[1], p[2]); // float in, float out: exact
+  }
+  vtkCellArray* polys = pd->GetPolys();
+  mesh.offsets.reserve(static_cast<std::size_t>(polys->GetNumberOfCells()) + 1);
+  mesh.connectivity.reserve(static_cast<std::size_t>(polys->GetNumberOfConnectivityIds()));
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, npts, pts);
+    mesh.connectivity.insert(mesh.connectivity.end(), pts, pts + npts);
+    mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
+  }
+  return mesh;
+}
+
+class DefaultsRunner
+{
+public:
+  std::string vtk91; ///< path of BenchSurfaceNormalsVTK91, empty if not built
+  std::vector<DefaultsRow> rows;
+  WarningCounter warnings;
+
+  /// Samples per median: ours and the topology bound, the -O0 ParaView VTK
+  /// filter, the VTK 9.1 peer (per backend).
+  static int OursRuns(std::size_t triangles)
+  {
+    return triangles > 2000000 ? 3 : (triangles > 400000 ? 5 : 9);
+  }
+  static int Vtk92Runs(std::size_t triangles) { return triangles > 2000000 ? 3 : 5; }
+  static int Vtk91Runs(std::size_t triangles) { return triangles > 2000000 ? 3 : 5; }
+
+  void RunMesh(const std::string& name, const std::string& source, bench::Mesh& mesh)
+  {
+    DefaultsRow base;
+    base.mesh = name;
+    base.source = source;
+    base.triangles = 0;
+    for (std::size_t c = 0; c < mesh.Cells(); ++c)
+    {
+      const std::int64_t n = mesh.offsets[c + 1] - mesh.offsets[c];
+      base.triangles += n >= 3 ? static_cast<std::size_t>(n - 2) : 0;
+    }
+    base.polygons = mesh.Cells();
+    base.points = mesh.points.size();
+    CountEdges(mesh, base);
+    std::cerr << "== defaults: " << name << " (" << source << "): " << mesh.Cells() << " polygons, "
+              << base.triangles << " triangles, " << base.points << " points; edges "
+              << base.boundaryEdges << " boundary, " << base.manifoldEdges << " manifold, "
+              << base.nonManifoldEdges << " non-manifold (" << LoadAverage() << " load)\n";
+    const int oursRuns = OursRuns(base.triangles);
+    const std::size_t first = this->rows.size();
+
+    vtkSmartPointer<vtkPolyData> input = bench::WrapMesh(mesh);
+    vtkCellArray* polys = input->GetPolys();
+    auto add = [&](const std::string& key,
+                 const std::string& method,
+                 const std::string& build,
+                 unsigned threads,
+                 const bench::Timing& t,
+                 vtkAlgorithm* filter)
+    {
+      DefaultsRow row = base;
+      row.key = key;
+      row.method = method;
+      row.build = build;
+      row.threads = threads;
+      row.time = t;
+      if (auto* out = filter ? vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0)) : nullptr)
+      {
+        row.outputPoints = out->GetNumberOfPoints();
+        row.outputPolys = out->GetNumberOfPolys();
+      }
+      if (auto* ours = vtkSurfaceNormals::SafeDownCast(filter))
+      {
+        row.degenerate = ours->GetNumberOfDegenerateCells();
+        row.noNormal = ours->GetNumberOfPointsWithoutNormal();
+      }
+      if (this->warnings.count)
+      {
+        row.warnings = this->warnings.count;
+        std::string w = this->warnings.first;
+        std::replace(w.begin(), w.end(), '\n', ' ');
+        std::cerr << "  (" << row.warnings
+                  << " warnings, the first: " << w.substr(0, w.find_last_not_of(" \n") + 1)
+                  << ")\n";
+        this->warnings.count = 0;
+      }
+      this->Print(row);
+      this->rows.push_back(row);
+    };
+
+    // Ours, defaults. The cells are marked modified before every
+    // re-execution, so that a topology cached on the input's cell arrays
+    // (object and MTime) is rebuilt: a full execution each time.
+    // The kernel: the same without splitting and orientation.
+    auto fullExecutions = [&](const std::string& key, const std::string& method, unsigned threads)
+    {
+      vtkNew<vtkSurfaceNormals> f;
+      this->warnings.Attach(f);
+      f->SetInputData(input);
+      f->SetNumberOfThreads(static_cast<int>(threads));
+      f->SetSplitting(key != "kernel");
+      f->SetConsistency(key != "kernel");
+      const auto t = bench::TimeReexecutions(
+        [&]
+        {
+          polys->Modified();
+          f->Modified();
+        },
+        [&] { f->Update(); },
+        oursRuns);
+      add(key, method, kOurBuild, threads, t, f);
+    };
+    fullExecutions("defaults", "vtkSurfaceNormals defaults", 1);
+    fullExecutions("defaults", "vtkSurfaceNormals defaults", 2);
+    fullExecutions("kernel", "vtkSurfaceNormals, Splitting and Consistency off", 1);
+    // Ours, defaults, re-executed with moved points and untouched cells (a
+    // deforming mesh): points scaled by 1 + 1e-3 i before re-execution i,
+    // untimed; the same vtkCellArray object as above, not modified.
+    {
+      std::vector<glm::vec3> moved = mesh.points;
+      vtkSmartPointer<vtkPoints> points = bench::WrapPoints(moved);
+      vtkNew<vtkPolyData> deforming;
+      deforming->SetPoints(points);
+      deforming->SetPolys(polys);
+      vtkNew<vtkSurfaceNormals> f;
+      this->warnings.Attach(f);
+      f->SetInputData(deforming);
+      f->SetNumberOfThreads(1);
+      int i = 0;
+      const auto t = bench::TimeReexecutions(
+        [&]
+        {
+          const float s = 1.0f + 1e-3f * static_cast<float>(i++);
+          for (std::size_t k = 0; k < moved.size(); ++k)
+          {
+            moved[k] = mesh.points[k] * s;
+          }
+          points->Modified();
+        },
+        [&] { f->Update(); },
+        oursRuns);
+      add("moved", "vtkSurfaceNormals defaults, re-executed with moved points", kOurBuild, 1, t, f);
+    }
+    // The topology bound.
+    {
+      bench::Timing t;
+      t.medianMs = TopologyBoundMs(mesh, oursRuns);
+      t.minMs = -1;
+      t.runs = oursRuns;
+      add("topology", "topology bound (TopologyBoundMs)", kOurBuild, 1, t, nullptr);
+    }
+    // ParaView's vtkPolyDataNormals (vtkSMPTools' default Sequential backend).
+    {
+      vtkNew<vtkPolyDataNormals> f;
+      f->SetInputData(input);
+      const auto t = bench::TimeReexecutions(
+        [&] { f->Modified(); }, [&] { f->Update(); }, Vtk92Runs(base.triangles), 1000.0);
+      add("vtk92", "vtkPolyDataNormals defaults", kVtkBuild, 1, t, f);
+    }
+    // Debian's optimized VTK 9.1, in its own process, on the same arrays.
+    this->RunVtk91(base, mesh);
+
+    // Every peer's output point count against ours (1 thread).
+    const DefaultsRow* ours = nullptr;
+    for (std::size_t r = first; r < this->rows.size(); ++r)
+    {
+      if (this->rows[r].key == "defaults" && this->rows[r].threads == 1)
+      {
+        ours = &this->rows[r];
+      }
+    }
+    for (std::size_t r = first; ours && r < this->rows.size(); ++r)
+    {
+      DefaultsRow& row = this->rows[r];
+      const bool peer = row.key == "vtk92" || row.key == "vtk91" || row.key == "defaults";
+      if (peer && row.status == "ok" && row.outputPoints != ours->outputPoints)
+      {
+        row.status = "POINT COUNT MISMATCH: " + std::to_string(row.outputPoints) +
+          " output points, ours " + std::to_string(ours->outputPoints) +
+          " (ours: " + std::to_string(ours->degenerate) + " degenerate polygons, " +
+          std::to_string(ours->noNormal) + " points without a normal)";
+        std::cerr << "  !! " << row.method << " " << row.threads << " thr: " << row.status << "\n";
+      }
+    }
+  }
+
+  void RunVtk91(const DefaultsRow& base, const bench::Mesh& mesh)
+  {
+    DefaultsRow row = base;
+    row.key = "vtk91";
+    row.method = "vtkPolyDataNormals defaults";
+    row.build = kVtk91Build;
+    if (this->vtk91.empty())
+    {
+      for (unsigned threads : { 1u, 2u })
+      {
+        row.threads = threads;
+        row.status = "not built (no libvtk9.1 or its headers)";
+        this->rows.push_back(row);
+      }
+      return;
+    }
+    char dump[] = "/tmp/BenchSurfaceNormalsVTK91-XXXXXX";
+    const int fd = mkstemp(dump);
+    if (fd < 0)
+    {
+      throw std::runtime_error("mkstemp failed");
+    }
+    close(fd);
+    bench::WriteRaw(mesh, dump);
+    const std::string cmd = "'" + this->vtk91 + "' 'raw:" + std::string(dump) + "' " +
+      std::to_string(Vtk91Runs(base.triangles));
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+    char line[512] = { 0 };
+    bool any = false;
+    while (pipe && std::fgets(line, sizeof line, pipe.get()))
+    {
+      char backend[64] = { 0 };
+      int threads = 0;
+      DefaultsRow r = row;
+      if (std::sscanf(line,
+            "%63s %d %lf %lf %d %lld %lld",
+            backend,
+            &threads,
+            &r.time.medianMs,
+            &r.time.minMs,
+            &r.time.runs,
+            &r.outputPoints,
+            &r.outputPolys) == 7)
+      {
+        r.threads = static_cast<unsigned>(threads);
+        r.method += std::string(", ") + backend;
+        this->Print(r);
+        this->rows.push_back(r);
+        any = true;
+      }
+    }
+    pipe.reset();
+    std::remove(dump);
+    if (!any)
+    {
+      row.status = "failed to run";
+      this->Print(row);
+      this->rows.push_back(row);
+    }
+  }
+
+  void Print(const DefaultsRow& r) const
+  {
+    std::fprintf(stderr,
+      "  %-62s %u thr  %10s ms  (%d runs)  %lld points  %s\n",
+      r.method.c_str(),
+      r.threads,
+      Runner::Ms(r.time.medianMs).c_str(),
+      r.time.runs,
+      r.outputPoints,
+      r.status == "ok" ? "" : r.status.c_str());
+  }
+
+  void WriteCsv(const std::string& path) const
+  {
+    std::ofstream out(path);
+    out << "mesh,source,polygons,triangles,points,boundary_edges,manifold_edges,nonmanifold_edges,"
+           "key,method,build,threads,runs,median_ms,min_ms,output_points,output_polys,"
+           "degenerate_polygons,warnings,status\n";
+    for (const auto& r : this->rows)
+    {
+      const bool failed = r.status.rfind("failed", 0) == 0 || r.status.rfind("not built", 0) == 0;
+      out << r.mesh << ",\"" << r.source << "\"," << r.polygons << "," << r.triangles << ","
+          << r.points << "," << r.boundaryEdges << "," << r.manifoldEdges << ","
+          << r.nonManifoldEdges << "," << r.key << ",\"" << r.method << "\",\"" << r.build << "\","
+          << r.threads << "," << r.time.runs << ","
+          << (failed ? "" : Runner::Num(r.time.medianMs, "%.6g")) << ","
+          << (failed ? "" : Runner::Num(r.time.minMs, "%.6g")) << ","
+          << (r.outputPoints >= 0 ? std::to_string(r.outputPoints) : "") << ","
+          << (r.outputPolys >= 0 ? std::to_string(r.outputPolys) : "") << ","
+          << (r.degenerate >= 0 ? std::to_string(r.degenerate) : "") << "," << r.warnings << ",\""
+          << r.status << "\"\n";
+    }
+  }
+
+  const DefaultsRow* Find(const std::string& mesh, const std::string& key, unsigned threads) const
+  {
+    for (const auto& r : this->rows)
+    {
+      if (r.mesh == mesh && r.key == key && r.threads == threads)
+      {
+        return &r;
+      }
+    }
+    return nullptr;
+  }
+
+  std::vector<std::string> Meshes() const
+  {
+    std::vector<std::string> meshes;
+    for (const auto& r : this->rows)
+    {
+      if (std::find(meshes.begin(), meshes.end(), r.mesh) == meshes.end())
+      {
+        meshes.push_back(r.mesh);
+      }
+    }
+    return meshes;
+  }
+
+  void WriteMarkdown(const std::string& path,
+    const std::string& command,
+    const std::string& date,
+    const std::string& machine,
+    const std::string& loadStart,
+    double totalS) const
+  {
+    auto ms = [](const DefaultsRow* r) -> std::string
+    {
+      if (!r || r->status.rfind("failed", 0) == 0 || r->status.rfind("not built", 0) == 0)
+      {
+        return "n/a";
+      }
+      return Runner::Ms(r->time.medianMs);
+    };
+    auto ratio = [](const DefaultsRow* a, const DefaultsRow* b) -> std::string
+    {
+      const auto ok = [](const DefaultsRow* r)
+      { return r && r->status.rfind("failed", 0) != 0 && r->status.rfind("not built", 0) != 0; };
+      return ok(a) && ok(b) && b->time.medianMs > 0
+        ? Runner::Num(a->time.medianMs / b->time.medianMs)
+        : "n/a";
+    };
+    std::ofstream md(path);
+    md << "# Surface Normals with its defaults, on real meshes\n\n"
+       << "Written by `" << command << "` (`BenchSurfaceNormals`, its defaults section; "
+       << "Testing/Benchmarks/BenchSurfaceNormals.cxx) on " << date << ".\n\n"
+       << "- Machine: " << machine << ". Shared: load average " << loadStart << " at the start, "
+       << LoadAverage()
+       << " at the end (1, 5, 15 min). Section time: " << Runner::Num(totalS, "%.0f") << " s.\n"
+       << "- **Ours**: `vtkSurfaceNormals` with its defaults (Max weighting, Splitting at 30 "
+          "degrees, Consistency on), on `SetNumberOfThreads(1)` and `(2)`; before every "
+          "re-execution the input's cell array and the filter are marked modified (`Modified()`), "
+          "so a topology cached on the cells is rebuilt each time: a full execution. **Kernel**: "
+          "the same with Splitting and Consistency off. **Moved points**: defaults, 1 thread, "
+          "re-executed after the points are scaled by 1 + 1e-3 i (untimed) with the cells "
+          "untouched, as a deforming mesh in a time series. **Topology bound**: only building the "
+          "mesh's edge structure (`TopologyBoundMs` in this file; today the construction of "
+          "`li::PolygonTopology`), 1 thread. Ours is "
+       << kOurBuild << ".\n"
+       << "- **Peers**: `vtkPolyDataNormals` with its defaults (Splitting, FeatureAngle 30, "
+          "Consistency; Uniform weighting) in two builds: **"
+       << kVtkBuild
+       << "** (in this process, vtkSMPTools' default Sequential backend; Debian compiles it -O0, "
+          "so ratios against it are inflated), and **"
+       << kVtk91Build
+       << "** in its own process (`BenchSurfaceNormalsVTK91`, reading the same float points and "
+          "cells), on vtkSMPTools' Sequential backend and on its TBB backend initialized to 2 "
+          "threads (threads as reported by `GetEstimatedNumberOfThreads`).\n"
+       << "- **Time**: median wall time of re-executions of the VTK object (`Update()` after "
+          "`Modified()`), one untimed warm-up execution first (for the -O0 filter, a warm-up over "
+          "1 s counts as the first run instead); runs per median: ours and the topology bound 9 "
+          "below 400k triangles, 5 to 2M, 3 above; vtkPolyDataNormals 5, 3 above 2M triangles "
+          "(each backend of the VTK 9.1 peer alike). The runs of each row are in the last "
+          "table. Output is allocated by every filter, as in a pipeline.\n"
+       << "- **Output points**: ours (which duplicates points along sharp, boundary and "
+          "non-manifold edges with `vtkPolyDataNormals`' numbering) must equal both peers'; a "
+          "mismatch is printed in capitals in the note column.\n"
+       << "- **Meshes**: CGAL's `data/meshes/*.off` (Debian package `libcgal-demo`, "
+          "`/usr/share/doc/libcgal-dev/data.tar.gz`; read as float points): fandisk and "
+          "fandisk_large (CAD, sharp features), armadillo, bunny00, refined_elephant, "
+          "mech-holes-shark and holes (boundaries), polygon_mesh (triangles in this release), mpi "
+          "and double-torus-example (polygons of 3 to 10 and 4 to 7 sides, small); and "
+          "`vtkSphereSource` spheres with equal theta and phi resolutions R (2R(R-2) triangles, "
+          "closed: R avoids the resolutions whose last meridian duplicates the first, e.g. "
+          "1415). Edges: undirected, by the number of polygons using them (boundary 1, manifold "
+          "2, non-manifold 3 or more).\n\n";
+
+    md << "## Times (ms)\n\n"
+       << "| mesh | polygons | triangles | points | edges boundary / non-manifold | defaults 1 thr "
+          "| defaults "
+          "2 thr | kernel 1 thr | moved points 1 thr | topology bound | vtkPolyDataNormals, "
+          "ParaView's VTK 9.2 (-O0) | vtkPolyDataNormals, VTK 9.1 optimized, Sequential | "
+          "vtkPolyDataNormals, VTK 9.1 optimized, TBB 2 thr |\n"
+       << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+          "---: "
+          "|\n";
+    for (const auto& mesh : this->Meshes())
+    {
+      const DefaultsRow* any = &*std::find_if(
+        this->rows.begin(), this->rows.end(), [&](const DefaultsRow& r) { return r.mesh == mesh; });
+      md << "| " << mesh << " | " << any->polygons << " | " << any->triangles << " | "
+         << any->points << " | " << any->boundaryEdges << " / " << any->nonManifoldEdges << " | "
+         << ms(this->Find(mesh, "defaults", 1)) << " | " << ms(this->Find(mesh, "defaults", 2))
+         << " | " << ms(this->Find(mesh, "kernel", 1)) << " | " << ms(this->Find(mesh, "moved", 1))
+         << " | " << ms(this->Find(mesh, "topology", 1)) << " | "
+         << ms(this->Find(mesh, "vtk92", 1)) << " | " << ms(this->Find(mesh, "vtk91", 1)) << " | "
+         << ms(this->Find(mesh, "vtk91", 2)) << " |\n";
+    }
+    md << "\n## Ratios and output points\n\n"
+       << "Issue #13's targets, on meshes of at least 50k triangles: VTK 9.1 Sequential / "
+          "defaults 1 thr >= 8; defaults / kernel <= 6; moved points / kernel <= 4; defaults 1 "
+          "thr / 2 thr >= 1.6 on the 4M-triangle sphere.\n\n"
+       << "| mesh | triangles | VTK 9.1 Sequential / defaults 1 thr | defaults / kernel | moved "
+          "points / kernel | defaults 1 thr / 2 thr | topology bound / kernel | VTK 9.2 -O0 / "
+          "defaults 1 thr | output points: ours / VTK 9.2 / VTK 9.1 | note |\n"
+       << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+    for (const auto& mesh : this->Meshes())
+    {
+      const DefaultsRow* d1 = this->Find(mesh, "defaults", 1);
+      const DefaultsRow* d2 = this->Find(mesh, "defaults", 2);
+      const DefaultsRow* kernel = this->Find(mesh, "kernel", 1);
+      const DefaultsRow* v92 = this->Find(mesh, "vtk92", 1);
+      const DefaultsRow* v91 = this->Find(mesh, "vtk91", 1);
+      const DefaultsRow* v91t = this->Find(mesh, "vtk91", 2);
+      auto count = [](const DefaultsRow* r)
+      { return r && r->outputPoints >= 0 ? std::to_string(r->outputPoints) : std::string("n/a"); };
+      std::string note, mismatched;
+      for (const auto& r : this->rows)
+      {
+        if (r.mesh != mesh || r.status == "ok")
+        {
+          continue;
+        }
+        if (r.status.rfind("POINT COUNT MISMATCH", 0) == 0)
+        {
+          mismatched += (mismatched.empty() ? "" : ", ") +
+            (r.key == "vtk92" ? std::string("VTK 9.2")
+                              : (r.key == "vtk91" ? "VTK 9.1 " + std::to_string(r.threads) + " thr"
+                                                  : "ours " + std::to_string(r.threads) + " thr"));
+        }
+        else
+        {
+          note += (note.empty() ? "" : "; ") + r.method + " " + std::to_string(r.threads) +
+            " thr: " + r.status;
+        }
+      }
+      if (!mismatched.empty())
+      {
+        note = "**POINT COUNT MISMATCH** with " + mismatched +
+          " (ours: " + std::to_string(d1 ? d1->degenerate : -1) + " degenerate polygons, " +
+          std::to_string(d1 ? d1->noNormal : -1) + " points without a normal)" +
+          (note.empty() ? "" : "; " + note);
+      }
+      md << "| " << mesh << " | " << (d1 ? d1->triangles : 0) << " | " << ratio(v91, d1) << " | "
+         << ratio(d1, kernel) << " | " << ratio(this->Find(mesh, "moved", 1), kernel) << " | "
+         << ratio(d1, d2) << " | " << ratio(this->Find(mesh, "topology", 1), kernel) << " | "
+         << ratio(v92, d1) << " | " << count(d1) << " / " << count(v92) << " / " << count(v91)
+         << (v91t && v91 && v91t->outputPoints != v91->outputPoints ? " (TBB: " + count(v91t) + ")"
+                                                                    : "")
+         << " | " << note << " |\n";
+    }
+    md << "\n## All rows\n\n"
+       << "| mesh | method | build | threads | runs | median ms | min ms | output points | "
+          "output polygons | note |\n"
+       << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+    for (const auto& r : this->rows)
+    {
+      const bool failed = r.status.rfind("failed", 0) == 0 || r.status.rfind("not built", 0) == 0;
+      md << "| " << r.mesh << " | " << r.method << " | " << r.build << " | " << r.threads << " | "
+         << r.time.runs << " | " << (failed ? "" : Runner::Ms(r.time.medianMs)) << " | "
+         << (failed ? "" : Runner::Num(r.time.minMs, r.time.minMs < 1 ? "%.3f" : "%.3g")) << " | "
+         << (r.outputPoints >= 0 ? std::to_string(r.outputPoints) : "") << " | "
+         << (r.outputPolys >= 0 ? std::to_string(r.outputPolys) : "") << " | "
+         << (r.status == "ok" ? "" : r.status) << " |\n";
+    }
+  }
+};
+
+/// The defaults section's meshes: CGAL's OFF files found in meshDir (a
+/// missing one is reported and skipped), then vtkSphereSource spheres.
+void RunDefaults(DefaultsRunner& runner,
+  const std::string& meshDir,
+  const std::vector<std::string>& only)
+{
+  const char* const off[] = { "fandisk",
+    "fandisk_large",
+    "armadillo",
+    "bunny00",
+    "refined_elephant",
+    "mech-holes-shark",
+    "holes",
+    "polygon_mesh",
+    "mpi",
+    "double-torus-example" };
+  // 2R(R-2) triangles: about 0.5M, 2M and 4M. 1416, not 1415: vtkSphereSource
+  // duplicates the seam meridian at 1415 (an open sphere); each is checked.
+  const int spheres[] = { 500, 1000, 1416 };
+  auto wanted = [&](const std::string& name)
+  { return only.empty() || std::find(only.begin(), only.end(), name) != only.end(); };
+  for (const char* name : off)
+  {
+    if (!wanted(name))
+    {
+      continue;
+    }
+    const std::string file = meshDir + "/" + name + ".off";
+    if (!std::ifstream(file))
+    {
+      std::cerr << "== defaults: " << file << " missing (Scripts/benchmark.sh extracts CGAL's "
+                << "meshes), skipped\n";
+      continue;
+    }
+    bench::Mesh mesh = bench::ReadOff(file, "CGAL");
+    runner.RunMesh(name, std::string("CGAL data/meshes/") + name + ".off", mesh);
+  }
+  for (int r : spheres)
+  {
+    const std::string name = "sphere " + std::to_string(r) + "x" + std::to_string(r);
+    if (!wanted(name) && !wanted("sphere" + std::to_string(r)))
+    {
+      continue;
+    }
+    bench::Mesh mesh = VtkSphere(r);
+    const std::size_t closedPoints = static_cast<std::size_t>(r) * (r - 2) + 2;
+    std::string source = "vtkSphereSource " + std::to_string(r) + "x" + std::to_string(r);
+    if (mesh.points.size() != closedPoints)
+    {
+      source += ", duplicated seam (open)";
+    }
+    runner.RunMesh(name, source, mesh);
+  }
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -787,6 +1419,9 @@ int main(int argc, char* argv[])
   std::string command = "bash Scripts/benchmark.sh";
   bool quick = false;
   std::vector<std::string> only;
+  bool defaults = true, normals = true;
+  std::string meshDir = LI_BENCH_MESHES;
+  std::vector<std::string> defaultsOnly;
   Runner runner;
   for (int i = 1; i < argc; ++i)
   {
@@ -815,13 +1450,35 @@ int main(int argc, char* argv[])
     {
       command = argv[++i];
     }
+    else if (a == "--defaults-only")
+    {
+      normals = false;
+    }
+    else if (a == "--no-defaults")
+    {
+      defaults = false;
+    }
+    else if (a == "--meshes" && i + 1 < argc)
+    {
+      meshDir = argv[++i];
+    }
+    else if (a == "--defaults-mesh" && i + 1 < argc)
+    {
+      defaultsOnly.push_back(argv[++i]);
+    }
     else
     {
       std::cerr << "usage: " << argv[0]
                 << " [--out PREFIX] [--bunny PATH] [--quick] [--mesh SPEC]... [--ours-only] "
-                   "[--command TEXT]\n";
+                   "[--command TEXT] [--defaults-only] [--no-defaults] [--meshes DIR] "
+                   "[--defaults-mesh NAME]...\n";
       return 2;
     }
+  }
+  if (!normals && !defaults)
+  {
+    std::cerr << "--defaults-only and --no-defaults: nothing to run\n";
+    return 2;
   }
 
   const double start = bench::NowMs();
@@ -838,58 +1495,84 @@ int main(int argc, char* argv[])
   const std::string loadStart = LoadAverage();
   std::cerr << "machine: " << machine << "\n";
 
-  // STREAM-like triad, 3 x 16M doubles (384 MB, far beyond the caches).
-  const std::size_t triadN = std::size_t(1) << 24;
-  runner.triad1 = bench::Triad(1, triadN, 20);
-  runner.triad2 = bench::Triad(2, triadN, 20);
-  std::cerr << "triad: 1 thread " << runner.triad1.bestGBs << " GB/s (median "
-            << runner.triad1.medianGBs << "), 2 threads " << runner.triad2.bestGBs
-            << " GB/s (median " << runner.triad2.medianGBs << ")\n";
+  if (normals)
+  {
+    // STREAM-like triad, 3 x 16M doubles (384 MB, far beyond the caches).
+    const std::size_t triadN = std::size_t(1) << 24;
+    runner.triad1 = bench::Triad(1, triadN, 20);
+    runner.triad2 = bench::Triad(2, triadN, 20);
+    std::cerr << "triad: 1 thread " << runner.triad1.bestGBs << " GB/s (median "
+              << runner.triad1.medianGBs << "), 2 threads " << runner.triad2.bestGBs
+              << " GB/s (median " << runner.triad2.medianGBs << ")\n";
 
-  // About 10k, 100k, 1M and 4M triangles.
-  std::vector<std::string> specs;
-  const int uv[] = { 50, 158, 500, 1000 };
-  const int ico[] = { 22, 71, 224, 447 };
-  const int sizes = quick ? 2 : 4;
-  for (int s = 0; s < sizes; ++s)
-  {
-    specs.push_back("uv:" + std::to_string(uv[s]));
-    specs.push_back("ico:" + std::to_string(ico[s]));
-    specs.push_back("jitter:" + std::to_string(ico[s]));
-  }
-  specs.push_back("file:" + bunny);
-  if (!only.empty())
-  {
-    specs = only;
-  }
-  for (const auto& spec : specs)
-  {
-    bench::Mesh mesh = bench::MakeMesh(spec);
-    runner.RunMesh(mesh);
+    // About 10k, 100k, 1M and 4M triangles.
+    std::vector<std::string> specs;
+    const int uv[] = { 50, 158, 500, 1000 };
+    const int ico[] = { 22, 71, 224, 447 };
+    const int sizes = quick ? 2 : 4;
+    for (int s = 0; s < sizes; ++s)
+    {
+      specs.push_back("uv:" + std::to_string(uv[s]));
+      specs.push_back("ico:" + std::to_string(ico[s]));
+      specs.push_back("jitter:" + std::to_string(ico[s]));
+    }
+    specs.push_back("file:" + bunny);
+    if (!only.empty())
+    {
+      specs = only;
+    }
+    for (const auto& spec : specs)
+    {
+      bench::Mesh mesh = bench::MakeMesh(spec);
+      runner.RunMesh(mesh);
+    }
+
+    // The triad again at the end; the floor uses the best of both.
+    Runner::Info info;
+    info.start1 = runner.triad1;
+    info.start2 = runner.triad2;
+    info.end1 = bench::Triad(1, triadN, 20);
+    info.end2 = bench::Triad(2, triadN, 20);
+    std::cerr << "triad at the end: 1 thread " << info.end1.bestGBs << " GB/s, 2 threads "
+              << info.end2.bestGBs << " GB/s\n";
+    const double best1 = std::max(info.start1.bestGBs, info.end1.bestGBs);
+    const double best2 = std::max(info.start2.bestGBs, info.end2.bestGBs);
+    for (auto& r : runner.rows)
+    {
+      r.floorMs = static_cast<double>(r.bytes) / ((r.threads >= 2 ? best2 : best1) * 1e6);
+    }
+    info.machine = machine;
+    info.date = date;
+    info.loadStart = loadStart;
+    info.loadEnd = LoadAverage();
+    info.command = command;
+    info.totalS = (bench::NowMs() - start) / 1000.0;
+    runner.WriteCsv(out + ".csv");
+    runner.WriteMarkdown(out + ".md", info);
+    std::cerr << "wrote " << out << ".csv and " << out << ".md; total " << info.totalS << " s\n";
   }
 
-  // The triad again at the end; the floor uses the best of both.
-  Runner::Info info;
-  info.start1 = runner.triad1;
-  info.start2 = runner.triad2;
-  info.end1 = bench::Triad(1, triadN, 20);
-  info.end2 = bench::Triad(2, triadN, 20);
-  std::cerr << "triad at the end: 1 thread " << info.end1.bestGBs << " GB/s, 2 threads "
-            << info.end2.bestGBs << " GB/s\n";
-  const double best1 = std::max(info.start1.bestGBs, info.end1.bestGBs);
-  const double best2 = std::max(info.start2.bestGBs, info.end2.bestGBs);
-  for (auto& r : runner.rows)
+  if (defaults)
   {
-    r.floorMs = static_cast<double>(r.bytes) / ((r.threads >= 2 ? best2 : best1) * 1e6);
+    const double defaultsStart = bench::NowMs();
+    const std::string defaultsLoad = LoadAverage();
+    DefaultsRunner dr;
+#ifdef LI_BENCH_VTK91
+    dr.vtk91 = LI_BENCH_VTK91;
+#else
+    std::cerr << "BenchSurfaceNormalsVTK91 not built (libvtk9.1 or the libvtk9-dev headers "
+                 "missing: Scripts/benchmark.sh installs them): its rows stay empty\n";
+#endif
+    RunDefaults(dr, meshDir, defaultsOnly);
+    dr.WriteCsv(out + "Defaults.csv");
+    dr.WriteMarkdown(out + "Defaults.md",
+      command,
+      normals ? date : UtcNow(),
+      machine,
+      defaultsLoad,
+      (bench::NowMs() - defaultsStart) / 1000.0);
+    std::cerr << "wrote " << out << "Defaults.csv and " << out << "Defaults.md; section "
+              << (bench::NowMs() - defaultsStart) / 1000.0 << " s\n";
   }
-  info.machine = machine;
-  info.date = date;
-  info.loadStart = loadStart;
-  info.loadEnd = LoadAverage();
-  info.command = command;
-  info.totalS = (bench::NowMs() - start) / 1000.0;
-  runner.WriteCsv(out + ".csv");
-  runner.WriteMarkdown(out + ".md", info);
-  std::cerr << "wrote " << out << ".csv and " << out << ".md; total " << info.totalS << " s\n";
   return 0;
 }

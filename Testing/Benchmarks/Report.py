@@ -53,6 +53,77 @@ def fmt(x, digits=3):
     return ("%." + str(digits) + "g") % x
 
 
+# --- issue #13: Surface Normals with its defaults (SurfaceNormalsDefaults.csv) ---
+DEFAULTS_CSV = "SurfaceNormalsDefaults.csv"
+# The meshes of at least 50k triangles the defaults section runs: a target row
+# is printed for each even when its data is missing.
+DEFAULTS_LARGE_MESHES = ["armadillo", "bunny00", "refined_elephant", "sphere 500x500", "sphere 1000x1000",
+                         "sphere 1416x1416"]
+DEFAULTS_4M_SPHERE = "sphere 1416x1416"
+
+
+def defaults_rows():
+    """The rows of SurfaceNormalsDefaults.csv, or [] if it is missing."""
+    if not os.path.exists(path(DEFAULTS_CSV)):
+        return []
+    return list(csv.DictReader(open(path(DEFAULTS_CSV))))
+
+
+def defaults_ms(rows, mesh, key, threads):
+    """Median ms of a row (mesh, key, threads), None if missing or failed."""
+    for r in rows:
+        if r["mesh"] == mesh and r["key"] == key and r["threads"] == str(threads):
+            if r["median_ms"] and not r["status"].startswith(("failed", "not built")):
+                return float(r["median_ms"])
+    return None
+
+
+def defaults_target_rows():
+    """Issue #13's four targets as rows of the targets table, on every mesh of at least 50k triangles."""
+    rows = defaults_rows()
+    triangles = {r["mesh"]: int(r["triangles"]) for r in rows}
+    meshes = [m for m in DEFAULTS_LARGE_MESHES if triangles.get(m, 50000) >= 50000]
+    meshes += sorted(m for m, t in triangles.items() if t >= 50000 and m not in meshes)
+    mismatch = {r["mesh"] for r in rows if r["status"].startswith("POINT COUNT MISMATCH")}
+
+    def name(mesh):
+        return "%s (%s triangles)" % (mesh, "{:,}".format(triangles[mesh])) if mesh in triangles else mesh
+
+    def row(target, mesh, a, b, label_a, label_b, limit, at_least):
+        if a is None or b is None:
+            return "| #13 defaults | %s: %s | %s | no (data missing) |" % (name(mesh), target, "n/a")
+        ratio = a / b
+        met = ratio >= limit if at_least else ratio <= limit
+        note = "; output point counts differ from a VTK peer's" if mesh in mismatch else ""
+        return "| #13 defaults | %s: %s | %s %s ms, %s %s ms: %sx%s | %s |" % (
+            name(mesh), target, label_a, fmt(a), label_b, fmt(b), fmt(ratio), note, "yes" if met else "no")
+
+    out = []
+    for mesh in meshes:
+        d1 = defaults_ms(rows, mesh, "defaults", 1)
+        kernel = defaults_ms(rows, mesh, "kernel", 1)
+        out.append(row("defaults on 1 thread >= 8x faster than VTK 9.1's vtkPolyDataNormals defaults on 1 thread "
+                       "(Debian's optimized build, Sequential)", mesh, defaults_ms(rows, mesh, "vtk91", 1), d1,
+                       "VTK 9.1", "ours", 8, True))
+        out.append(row("defaults <= 6x the kernel (Splitting and Consistency off)", mesh, d1, kernel,
+                       "defaults", "kernel", 6, False))
+        out.append(row("re-execution with moved points (cells unchanged) <= 4x the kernel", mesh,
+                       defaults_ms(rows, mesh, "moved", 1), kernel, "moved points", "kernel", 4, False))
+    sphere = DEFAULTS_4M_SPHERE
+    out.append(row("defaults on 2 threads >= 1.6x faster than on 1 thread", sphere,
+                   defaults_ms(rows, sphere, "defaults", 1), defaults_ms(rows, sphere, "defaults", 2),
+                   "1 thread", "2 threads", 1.6, True))
+    return out
+
+
+def defaults_builds_line():
+    """Which build each peer of the defaults section is."""
+    return ("- Builds of the Surface Normals defaults section (issue #13): ours is this project's Release build; "
+            "its `vtkPolyDataNormals` peers are ParaView's VTK 9.2 (Debian's -O0 build, in the benchmark's process, "
+            "Sequential) and Debian's optimized VTK 9.1 (`libvtk9.1`, in a process of its own, "
+            "`BenchSurfaceNormalsVTK91`, Sequential and TBB at 2 threads).")
+
+
 lines = ["# Benchmark report", ""]
 lines.append("Written by `%s` on %s UTC." % (command, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M")))
 lines.append("")
@@ -60,6 +131,7 @@ lines.append("- Machine: " + machine())
 lines.append("- Builds: this project and the benchmarks' plain loops are Release (-O3, no -march); the VTK and "
              "ParaView peers are Debian's ParaView 5.11 build of VTK 9.2, compiled -O0, so ratios against VTK "
              "filters are inflated; Open3D is Debian's -O2 build; the renderer is Mesa's llvmpipe under Xvfb.")
+lines.append(defaults_builds_line())
 lines.append("- Each benchmark states its own run counts (medians of several runs) and measures its peers and "
              "its memory floor in the same process, so that load on the shared machine slows both alike.")
 lines.append("")
@@ -83,6 +155,7 @@ for r in normals:
                      "%s ms: %sx floor, %sx the plain loop | %s |" % (
                          r["family"], int(r["triangles"]), fmt(ms), fmt(x_floor), fmt(speedup),
                          "yes" if x_floor <= 3 and speedup >= 2 else "no"))
+lines += defaults_target_rows()
 
 reflection = json.load(open(path("ReflectionVectors.json")))
 for b in reflection["benchmarks"]:
@@ -173,6 +246,9 @@ if os.path.exists(path("ReflectionVectors.png")):
 lines += ["## Full results", ""]
 for name in ("SurfaceNormals.md", "ReflectionVectors.md", "PhongMapper.md"):
     lines.append(demote(demote(read(name).strip())))
+    lines.append("")
+if os.path.exists(path("SurfaceNormalsDefaults.md")):
+    lines.append(demote(demote(read("SurfaceNormalsDefaults.md").strip())))
     lines.append("")
 
 with open(path("REPORT.md"), "w") as f:
