@@ -78,6 +78,11 @@ def defaults_ms(rows, mesh, key, threads):
     return None
 
 
+def defaults_ms_text(ms):
+    """Milliseconds without an exponent: 3 significant digits, whole ms from 100 up."""
+    return "%.0f" % ms if ms >= 100 else fmt(ms)
+
+
 def defaults_target_rows():
     """Issue #13's four targets as rows of the targets table, on every mesh of at least 50k triangles."""
     rows = defaults_rows()
@@ -96,7 +101,8 @@ def defaults_target_rows():
         met = ratio >= limit if at_least else ratio <= limit
         note = "; output point counts differ from a VTK peer's" if mesh in mismatch else ""
         return "| #13 defaults | %s: %s | %s %s ms, %s %s ms: %sx%s | %s |" % (
-            name(mesh), target, label_a, fmt(a), label_b, fmt(b), fmt(ratio), note, "yes" if met else "no")
+            name(mesh), target, label_a, defaults_ms_text(a), label_b, defaults_ms_text(b), fmt(ratio), note,
+            "yes" if met else "no")
 
     out = []
     for mesh in meshes:
