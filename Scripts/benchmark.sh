@@ -26,8 +26,8 @@ fi
 # The defaults section's peer and meshes (issue #13), before configuring so
 # CMake finds them: Debian's optimized VTK 9.1 runtime (installs beside
 # ParaView) and TBB's headers; libvtk9-dev's headers unpacked into the build
-# tree (the package itself conflicts with paraview-dev); CGAL's real meshes
-# from libcgal-demo, unpacked, not installed. Each step is skipped when done.
+# tree (the package itself conflicts with paraview-dev). Each step is skipped
+# when done; setup.sh unpacks CGAL's meshes.
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo=sudo
 missing=()
@@ -50,17 +50,8 @@ if [ ! -f "$deps/libvtk9-dev/usr/include/vtk-9.1/vtkPolyDataNormals.h" ] &&
     dpkg -x "$deps"/libvtk9-dev_*.deb "$deps/libvtk9-dev"; } ||
     echo "benchmark: libvtk9-dev unavailable, VTK 9.1 peer skipped"
 fi
-meshes="$build/Testing/Benchmarks/meshes"
-if [ ! -f "$meshes/refined_elephant.off" ]; then
-  echo "benchmark: unpacking CGAL's meshes (libcgal-demo) into $meshes"
-  mkdir -p "$meshes"
-  { (cd "$deps" && rm -f libcgal-demo_*.deb && apt-get download -q libcgal-demo 2>/dev/null) &&
-    dpkg -x "$deps"/libcgal-demo_*.deb "$deps/libcgal-demo" &&
-    tar xzf "$deps/libcgal-demo/usr/share/doc/libcgal-dev/data.tar.gz" -C "$meshes" \
-      --strip-components=2 --wildcards 'data/meshes/*.off'; } ||
-    echo "benchmark: libcgal-demo unavailable, the defaults section runs the spheres only"
-fi
 "$here/Scripts/setup.sh" "$build"
+meshes="$build/_deps/cgal-meshes" # unpacked by setup.sh
 
 out="$here/Testing/Benchmarks/SurfaceNormals"
 "$build/Testing/Benchmarks/BenchSurfaceNormals" --out "$out" \

@@ -827,12 +827,15 @@ double TopologyBoundMs(const bench::Mesh& mesh, int runs)
 {
   const li::PolygonCells cells{ li::Span<const std::int64_t>(mesh.offsets),
     li::Span<const std::int64_t>(mesh.connectivity) };
+  // Re-built into the same memory, as the filter rebuilds its cached
+  // topology when the cells change: the edge structure alone, 1 thread.
   std::size_t sink = 0;
+  li::PolygonTopology topology;
   const bench::Timing t = bench::TimeReexecutions([] {},
     [&]
     {
-      const li::PolygonTopology topology(mesh.points.size(), cells);
-      sink += topology.NumberOfCells();
+      topology.Build(mesh.points.size(), cells, 1);
+      sink += topology.NumberOfEdges();
     },
     runs);
   volatile std::size_t keep = sink; // the constructions are observable
