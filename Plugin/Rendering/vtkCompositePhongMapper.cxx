@@ -3,7 +3,8 @@
 
 #include "PhongShaderGenerator.h"
 
-// vtkCompositeMapperHelper2.h needs these first (PLATFORM.md).
+// vtkCompositeMapperHelper2.h uses vtkHardwareSelector and OpenGL types
+// without including their headers (VTK 9.2): include them first.
 #include "vtkHardwareSelector.h"
 #include "vtk_glew.h"
 

@@ -16,10 +16,9 @@
 
 /// With float outputs, when the CPU and the OS support AVX-512F, the output
 /// loops stream 64-byte blocks (one whole cache line per store, which the
-/// write-combining buffers flush at once): 15-20% faster than 16-byte
-/// streaming stores on this project's VM for 8 lights (measured in one
-/// process, variants interleaved). When the outputs are also 64-byte aligned,
-/// LightTile16 evaluates each light in registers and streams the results
+/// write-combining buffers flush at once), which beats 16-byte streaming
+/// stores: fewer partial lines wait in the buffers. When the outputs are also
+/// 64-byte aligned, LightTile16 evaluates each light in registers and streams the results
 /// directly, without the scratch round trip, so the arithmetic overlaps the
 /// stores. Both use the same IEEE operations in the same order as the
 /// portable loops: the same bits.
@@ -35,9 +34,7 @@
 /// runs on any x86-64 and uses the widest vectors the CPU has. The file is
 /// compiled with -ffp-contract=off (no FMA in any clone) and every operation
 /// is element-wise IEEE arithmetic (no reduction of values), so all clones
-/// give bit-identical results. On this project's VM (AMD EPYC, 2 cores) the
-/// reflection pass over 1M points and 8 lights took 11.3 ms (SSE2), 6.7 ms
-/// (AVX2) and 5.3 ms (AVX-512F).
+/// give bit-identical results.
 /// Clang (14) cannot multiversion function templates: it builds the SSE2
 /// version only, with the same results.
 #if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__) &&       \
@@ -108,7 +105,7 @@ struct LightScratch
 /// *a = x with a non-temporal store, for the unaligned ends of a tile: a
 /// regular store there would pull the line into the cache (read for
 /// ownership) and mix with the streaming stores to the same line, which
-/// measured 3-4x slower over a whole pass.
+/// makes the whole pass several times slower.
 inline void StreamScalar(float* a, float x)
 {
   int bits;
@@ -209,9 +206,9 @@ inline void Interleave4(const float* x, const float* y, const float* z, std::siz
  * rounding). For float with SSE2, 4 points (12 floats) at a time are
  * shuffled together and written with non-temporal (streaming) stores: the
  * output arrays are far larger than the caches and are not read back here,
- * so streaming saves the read-for-ownership of every written cache line
- * (measured on this project's VM: 8 arrays of 12 MB written in 4.0 ms
- * instead of 10.4 ms); with AVX-512F, 16 points (three whole cache lines)
+ * so streaming saves the read-for-ownership of every written cache line,
+ * which would otherwise double the memory traffic; with AVX-512F, 16 points
+ * (three whole cache lines)
  * at a time. ReflectionVectors ends with a store fence.
  */
 template<typename T, typename OutT>
