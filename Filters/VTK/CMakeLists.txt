@@ -13,6 +13,6 @@ vtk_module_add_module(LocalIllumination::Filters
   CLASSES ${classes}
   HEADERS PhongMapping.h
   SOURCES PhongMapping.cxx LightingInputs.cxx ArrayRecycler.cxx
-  PRIVATE_HEADERS ArrayRecycler.h LightingInputs.h NormalsOutput.h)
+  PRIVATE_HEADERS ArrayRecycler.h CompositeLeaves.h LightingInputs.h NormalsOutput.h)
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})

@@ -3,12 +3,11 @@
 
 #include "vtkNew.h"
 
+#include "CompositeLeaves.h"
 #include "PhongMapping.h"
 
 #include "vtkCamera.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkDataObjectTree.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkLight.h"
@@ -224,39 +223,37 @@ bool ForEachDataSet(vtkDataObject* input,
   }
   out->CopyStructure(in);
   vtkIdType total = 0;
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(in->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  ForEachLeaf(in,
+    [&total](vtkCompositeDataIterator* it)
     {
       if (auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject()))
       {
         total += ds->GetNumberOfPoints();
       }
-    }
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(in->NewIterator());
+      return true;
+    });
   vtkIdType done = 0;
   bool ok = true;
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    vtkDataObject* block = it->GetCurrentDataObject();
-    vtkSmartPointer<vtkDataObject> copy;
-    copy.TakeReference(block->NewInstance());
-    copy->ShallowCopy(block);
-    out->SetDataSet(it, copy);
-    auto* ds = vtkDataSet::SafeDownCast(block);
-    if (!ds || !ok)
+  ForEachLeaf(in,
+    [&](vtkCompositeDataIterator* it)
     {
-      continue; // non-dataset leaves pass through
-    }
-    const double scale =
-      total > 0 ? static_cast<double>(ds->GetNumberOfPoints()) / static_cast<double>(total) : 0.0;
-    const double base = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
-    ok = process(ds, vtkDataSet::SafeDownCast(copy), base, scale);
-    done += ds->GetNumberOfPoints();
-  }
+      vtkDataObject* block = it->GetCurrentDataObject();
+      vtkSmartPointer<vtkDataObject> copy;
+      copy.TakeReference(block->NewInstance());
+      copy->ShallowCopy(block);
+      out->SetDataSet(it, copy);
+      auto* ds = vtkDataSet::SafeDownCast(block);
+      if (!ds || !ok)
+      {
+        return true; // non-dataset leaves, and every leaf after a failure, pass through
+      }
+      const double scale =
+        total > 0 ? static_cast<double>(ds->GetNumberOfPoints()) / static_cast<double>(total) : 0.0;
+      const double base = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
+      ok = process(ds, vtkDataSet::SafeDownCast(copy), base, scale);
+      done += ds->GetNumberOfPoints();
+      return true;
+    });
   return ok;
 }
 

@@ -48,6 +48,18 @@ struct Scene
   glm::dvec3 toEye{ 0.0, 0.0, 1.0 };     ///< unit vector to the eye (parallel projection)
 };
 
+/// One execution of vtkReflectionVectors or vtkPhongShading (see
+/// vtkLightingAlgorithm::BeginExecution and ExecuteDataSets).
+struct Execution
+{
+  vtkDataObject* input = nullptr;
+  vtkDataObject* output = nullptr;
+  Scene scene;           ///< the lights and the viewer
+  std::string result;    ///< what the filter computes, for messages
+  vtkIdType invalid = 0; ///< points without a usable normal, summed over datasets
+  bool aborted = false;
+};
+
 /// The viewer when no vtkCamera is given: a perspective camera at `position`
 /// looking at `focalPoint` with `viewUp`, which also places headlights and
 /// camera lights (as in pvbatch, where a filter has no view).

@@ -10,6 +10,7 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkNew.h"
@@ -19,7 +20,6 @@
 #include <algorithm>
 
 vtkCxxSetObjectMacro(vtkLightingAlgorithm, Lights, vtkLightCollection);
-vtkCxxSetObjectMacro(vtkLightingAlgorithm, Renderer, vtkRenderer);
 vtkCxxSetObjectMacro(vtkLightingAlgorithm, Camera, vtkCamera);
 
 vtkLightingAlgorithm::vtkLightingAlgorithm()
@@ -32,8 +32,21 @@ vtkLightingAlgorithm::vtkLightingAlgorithm()
 vtkLightingAlgorithm::~vtkLightingAlgorithm()
 {
   this->SetLights(nullptr);
-  this->SetRenderer(nullptr);
   this->SetCamera(nullptr);
+}
+
+void vtkLightingAlgorithm::SetRenderer(vtkRenderer* renderer)
+{
+  if (this->Renderer != renderer)
+  {
+    this->Renderer = renderer;
+    this->Modified();
+  }
+}
+
+vtkRenderer* vtkLightingAlgorithm::GetRenderer()
+{
+  return this->Renderer;
 }
 
 void vtkLightingAlgorithm::AddLight(vtkLight* light)
@@ -126,14 +139,65 @@ vtkDataArray* vtkLightingAlgorithm::GetInputNormals(vtkDataSet* input, int& asso
   return nullptr;
 }
 
-int vtkLightingAlgorithm::FinishExecution(bool ok,
-  bool aborted,
-  vtkIdType invalid,
-  const char* what)
+bool vtkLightingAlgorithm::BeginExecution(vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector,
+  const char* result,
+  li::vtk::detail::Execution& run)
 {
-  this->NumberOfInvalidPoints = invalid;
+  run = li::vtk::detail::Execution{};
+  run.input = vtkDataObject::GetData(inputVector[0], 0);
+  run.output = vtkDataObject::GetData(outputVector, 0);
+  run.result = result;
+  this->NumberOfInvalidPoints = 0;
+  if (!run.input || !run.output)
+  {
+    vtkErrorMacro("Input and output must be vtkDataSet or vtkCompositeDataSet.");
+    return false;
+  }
+  std::string error;
+  if (!li::vtk::detail::ResolveScene(this->Lights,
+        this->Renderer,
+        this->Camera,
+        { this->EyePosition, this->EyeFocalPoint, this->EyeViewUp },
+        run.scene,
+        error))
+  {
+    this->RefuseExecution(
+      run, "Invalid lighting parameters, no " + run.result + " computed: " + error);
+    return false;
+  }
+  return true;
+}
+
+int vtkLightingAlgorithm::RefuseExecution(const li::vtk::detail::Execution& run,
+  const std::string& message)
+{
+  run.output->ShallowCopy(run.input); // keep the input's arrays, add none
+  vtkErrorMacro(<< message);
+  return 0;
+}
+
+int vtkLightingAlgorithm::ExecuteDataSets(li::vtk::detail::Execution& run,
+  const DataSetFunction& process,
+  const char* invalidWhat)
+{
+  auto withInputs = [&](vtkDataSet* in, vtkDataSet* out, double base, double scale) -> bool
+  {
+    li::vtk::detail::PointInputs inputs;
+    std::string why;
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* normals = this->GetInputNormals(in, association);
+    if (!li::vtk::detail::FetchPointInputs(normals, association, in, inputs, why))
+    {
+      vtkErrorMacro("Cannot compute " << run.result << ": " << why);
+      return false;
+    }
+    return process(in, out, inputs, normals, base, scale);
+  };
+  const bool ok = li::vtk::detail::ForEachDataSet(run.input, run.output, withInputs);
+  this->NumberOfInvalidPoints = run.invalid;
   this->Recycler->EndExecution();
-  if (aborted)
+  if (run.aborted)
   {
     return 1;
   }
@@ -141,9 +205,9 @@ int vtkLightingAlgorithm::FinishExecution(bool ok,
   {
     return 0;
   }
-  if (invalid > 0)
+  if (run.invalid > 0)
   {
-    vtkWarningMacro(<< invalid << " points " << what
+    vtkWarningMacro(<< run.invalid << " points " << invalidWhat
                     << (this->ReportInvalid ? " and flagged in \"InvalidNormals\"." : "."));
   }
   this->UpdateProgress(1.0);
@@ -154,7 +218,7 @@ void vtkLightingAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lights: " << this->Lights << "\n";
-  os << indent << "Renderer: " << this->Renderer << "\n";
+  os << indent << "Renderer: " << this->Renderer.GetPointer() << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "EyePosition: (" << this->EyePosition[0] << ", " << this->EyePosition[1] << ", "
      << this->EyePosition[2] << ")\n";

@@ -23,8 +23,11 @@
 #include "LocalIlluminationFiltersModule.h" // for export macro
 #include "vtkPassInputTypeAlgorithm.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkWeakPointer.h"  // for vtkWeakPointer
 
-#include <memory> // for std::unique_ptr
+#include <functional> // for std::function
+#include <memory>     // for std::unique_ptr
+#include <string>     // for std::string
 
 class vtkCamera;
 class vtkDataArray;
@@ -39,6 +42,8 @@ namespace vtk
 namespace detail
 {
 class ArrayRecycler;
+struct Execution;
+struct PointInputs;
 }
 }
 }
@@ -72,9 +77,15 @@ public:
    * A renderer supplying the lights (when Lights is null) and the camera
    * (when Camera is null and the renderer has an active camera);
    * vtkPhongShading also takes its global ambient from it. Default: nullptr.
+   *
+   * Held by a weak reference: the filter does not keep the renderer alive,
+   * and GetRenderer() returns nullptr once the renderer is deleted. The
+   * renderer usually holds, through an actor and its mapper, this filter;
+   * vtkRenderer and vtkActor do not take part in VTK's garbage collection,
+   * so a strong reference here would make a cycle that is never freed.
    */
   virtual void SetRenderer(vtkRenderer* renderer);
-  vtkGetObjectMacro(Renderer, vtkRenderer);
+  vtkRenderer* GetRenderer();
   ///@}
 
   ///@{
@@ -157,20 +168,53 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   /**
-   * The normals of `input`: input array 0 as selected with
-   * SetInputArrayToProcess. A selection that names no array (an empty name,
-   * which ParaView sends while the input has no data yet) means the default,
-   * the active point normals. Null when there are none.
+   * Computes a subclass's arrays for one dataset (the input, or one leaf of
+   * a composite input) and adds them to `output`, a shallow copy of `input`.
+   * `inputs` are its point normals and coordinates as float or double
+   * arrays; `normals` is the normals array selected in the input (null for a
+   * dataset without points). Progress runs from progressBase over
+   * progressScale. The function adds its invalid points to the execution's
+   * count and sets its `aborted` flag; it returns false on failure.
    */
-  vtkDataArray* GetInputNormals(vtkDataSet* input, int& association);
+  using DataSetFunction = std::function<bool(vtkDataSet* input,
+    vtkDataSet* output,
+    const li::vtk::detail::PointInputs& inputs,
+    vtkDataArray* normals,
+    double progressBase,
+    double progressScale)>;
 
   /**
-   * The end of RequestData, shared by the subclasses: records `invalid` in
-   * NumberOfInvalidPoints and, unless the run was aborted or failed, warns
-   * "<invalid> points <what>" (and where they are flagged) and reports
-   * progress 1. Returns RequestData's status: 0 when not `ok`, else 1.
+   * The opening of a subclass's RequestData: fetches the input and output,
+   * resets NumberOfInvalidPoints and resolves the lights and the viewer into
+   * run.scene. `result` names what the subclass computes in messages (e.g.
+   * "PhongColor"). Returns false, with an error, when there is no input or
+   * output or the lighting parameters are invalid (the output is then the
+   * input, without new arrays).
    */
-  int FinishExecution(bool ok, bool aborted, vtkIdType invalid, const char* what);
+  bool BeginExecution(vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector,
+    const char* result,
+    li::vtk::detail::Execution& run);
+
+  /**
+   * Ends an execution that the subclass refuses for an invalid parameter of
+   * its own: the output is the input and `message` is reported as an error.
+   * Returns 0, RequestData's status.
+   */
+  int RefuseExecution(const li::vtk::detail::Execution& run, const std::string& message);
+
+  /**
+   * The rest of RequestData: applies `process` to the input dataset or to
+   * each dataset leaf of a composite input (see DataSetFunction), after
+   * fetching its point normals and coordinates (an error naming the result
+   * when they are unusable). Then records the invalid points in
+   * NumberOfInvalidPoints and, unless the run was aborted or failed, warns
+   * "<count> points <invalidWhat>" (and where they are flagged) and reports
+   * progress 1. Returns RequestData's status.
+   */
+  int ExecuteDataSets(li::vtk::detail::Execution& run,
+    const DataSetFunction& process,
+    const char* invalidWhat);
 
   /**
    * A point array for the output, of `dataType` (VTK_FLOAT, VTK_DOUBLE or
@@ -185,7 +229,7 @@ protected:
     vtkIdType tuples);
 
   vtkLightCollection* Lights = nullptr;
-  vtkRenderer* Renderer = nullptr;
+  vtkWeakPointer<vtkRenderer> Renderer;
   vtkCamera* Camera = nullptr;
   double EyePosition[3] = { 0.0, 0.0, 1.0 };
   double EyeFocalPoint[3] = { 0.0, 0.0, 0.0 };
@@ -195,6 +239,14 @@ protected:
   bool ReuseOutputArrays = true;
 
 private:
+  /**
+   * The normals of `input`: input array 0 as selected with
+   * SetInputArrayToProcess. A selection that names no array (an empty name,
+   * which ParaView sends while the input has no data yet) means the default,
+   * the active point normals. Null when there are none.
+   */
+  vtkDataArray* GetInputNormals(vtkDataSet* input, int& association);
+
   std::unique_ptr<li::vtk::detail::ArrayRecycler> Recycler;
 
   vtkLightingAlgorithm(const vtkLightingAlgorithm&) = delete;

@@ -24,6 +24,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 vtkStandardNewMacro(vtkPhongShading);
 
@@ -154,33 +155,18 @@ int vtkPhongShading::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
-  this->NumberOfInvalidPoints = 0;
-  if (!input || !output)
+  li::vtk::detail::Execution execution;
+  if (!this->BeginExecution(inputVector, outputVector, "PhongColor", execution))
   {
-    vtkErrorMacro("Input and output must be vtkDataSet or vtkCompositeDataSet.");
     return 0;
   }
-  li::vtk::detail::Scene scene;
-  std::string error;
-  if (!li::vtk::detail::ResolveScene(this->Lights,
-        this->Renderer,
-        this->Camera,
-        { this->EyePosition, this->EyeFocalPoint, this->EyeViewUp },
-        scene,
-        error))
-  {
-    output->ShallowCopy(input);
-    vtkErrorMacro("Invalid lighting parameters, no PhongColor computed: " << error);
-    return 0;
-  }
+  const li::vtk::detail::Scene& scene = execution.scene;
   li::Material<double> material;
+  std::string error;
   if (!li::vtk::ConvertMaterial(this->Property, this->ShininessOverride, material, error))
   {
-    output->ShallowCopy(input);
-    vtkErrorMacro("Invalid material (Property), no PhongColor computed: " << error);
-    return 0;
+    return this->RefuseExecution(
+      execution, "Invalid material (Property), no PhongColor computed: " + error);
   }
   li::ShadingOptions<double> options;
   options.globalAmbient = this->Renderer
@@ -189,32 +175,26 @@ int vtkPhongShading::RequestData(vtkInformation*,
   if (!li::IsFinite(options.globalAmbient) || options.globalAmbient.x < 0 ||
     options.globalAmbient.y < 0 || options.globalAmbient.z < 0)
   {
-    output->ShallowCopy(input);
-    vtkErrorMacro(<< (this->Renderer ? "the Renderer's Ambient" : "GlobalAmbient")
-                  << " must be finite and non-negative, got (" << options.globalAmbient.x << ", "
-                  << options.globalAmbient.y << ", " << options.globalAmbient.z
-                  << "); no PhongColor computed.");
-    return 0;
+    std::ostringstream message;
+    message << (this->Renderer ? "the Renderer's Ambient" : "GlobalAmbient")
+            << " must be finite and non-negative, got (" << options.globalAmbient.x << ", "
+            << options.globalAmbient.y << ", " << options.globalAmbient.z
+            << "); no PhongColor computed.";
+    return this->RefuseExecution(execution, message.str());
   }
   options.specular =
     this->SpecularModel == BLINN_PHONG ? li::SpecularModel::BlinnPhong : li::SpecularModel::Phong;
   options.clamp = this->Clamp;
   options.twoSided = this->TwoSided;
 
-  vtkIdType invalidTotal = 0;
-  bool aborted = false;
-  auto process = [&](vtkDataSet* in, vtkDataSet* out, double base, double scale) -> bool
+  auto process = [&](vtkDataSet* in,
+                   vtkDataSet* out,
+                   const li::vtk::detail::PointInputs& inputs,
+                   vtkDataArray*,
+                   double base,
+                   double scale) -> bool
   {
     const vtkIdType n = in->GetNumberOfPoints();
-    li::vtk::detail::PointInputs inputs;
-    std::string why;
-    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    vtkDataArray* normals = this->GetInputNormals(in, association);
-    if (!li::vtk::detail::FetchPointInputs(normals, association, in, inputs, why))
-    {
-      vtkErrorMacro("Cannot compute PhongColor: " << why);
-      return false;
-    }
     vtkSmartPointer<vtkFloatArray> color =
       vtkFloatArray::SafeDownCast(this->NewOutputArray(VTK_FLOAT, "PhongColor", 3, n));
     vtkSmartPointer<vtkUnsignedCharArray> rgb;
@@ -241,7 +221,7 @@ int vtkPhongShading::RequestData(vtkInformation*,
           li::vtk::detail::WithTuples(inputs.points,
             [&](auto points)
             {
-              invalidTotal += ShadingKernel(this,
+              execution.invalid += ShadingKernel(this,
                 normals,
                 points,
                 n,
@@ -253,11 +233,11 @@ int vtkPhongShading::RequestData(vtkInformation*,
                 mask ? mask->GetPointer(0) : nullptr,
                 base,
                 scale,
-                aborted);
+                execution.aborted);
             });
         });
     }
-    if (aborted)
+    if (execution.aborted)
     {
       return false;
     }
@@ -272,10 +252,8 @@ int vtkPhongShading::RequestData(vtkInformation*,
     }
     return true;
   };
-  const bool ok = li::vtk::detail::ForEachDataSet(input, output, process);
-  return this->FinishExecution(ok,
-    aborted,
-    invalidTotal,
+  return this->ExecuteDataSets(execution,
+    process,
     "have a zero or non-finite normal, non-finite coordinates, lie at the eye or have a colour "
     "beyond float's range (from lights or a material far beyond a scene's); they were shaded "
     "black");

@@ -110,27 +110,12 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
-  this->NumberOfInvalidPoints = 0;
-  if (!input || !output)
+  li::vtk::detail::Execution execution;
+  if (!this->BeginExecution(inputVector, outputVector, "reflection vectors", execution))
   {
-    vtkErrorMacro("Input and output must be vtkDataSet or vtkCompositeDataSet.");
     return 0;
   }
-  li::vtk::detail::Scene scene;
-  std::string error;
-  if (!li::vtk::detail::ResolveScene(this->Lights,
-        this->Renderer,
-        this->Camera,
-        { this->EyePosition, this->EyeFocalPoint, this->EyeViewUp },
-        scene,
-        error))
-  {
-    output->ShallowCopy(input); // keep the input's arrays, add none
-    vtkErrorMacro("Invalid lighting parameters, no output arrays computed: " << error);
-    return 0;
-  }
+  const li::vtk::detail::Scene& scene = execution.scene;
 
   // Lights with a direction; ambient-only ones get no arrays.
   std::vector<KernelLight> lights;
@@ -158,20 +143,14 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
                              << "; the output is the input.");
   }
 
-  vtkIdType invalidTotal = 0;
-  bool aborted = false;
-  auto process = [&](vtkDataSet* in, vtkDataSet* out, double base, double scale) -> bool
+  auto process = [&](vtkDataSet* in,
+                   vtkDataSet* out,
+                   const li::vtk::detail::PointInputs& inputs,
+                   vtkDataArray* normals,
+                   double base,
+                   double scale) -> bool
   {
     const vtkIdType n = in->GetNumberOfPoints();
-    li::vtk::detail::PointInputs inputs;
-    std::string why;
-    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    vtkDataArray* normals = this->GetInputNormals(in, association);
-    if (!li::vtk::detail::FetchPointInputs(normals, association, in, inputs, why))
-    {
-      vtkErrorMacro("Cannot compute reflection vectors: " << why);
-      return false;
-    }
     const bool useDouble = this->OutputPrecision == DOUBLE_PRECISION ||
       (this->OutputPrecision == DEFAULT_PRECISION && normals &&
         normals->GetDataType() == VTK_DOUBLE);
@@ -229,8 +208,8 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
           li::vtk::detail::WithTuples(inputs.points,
             [&](auto points)
             {
-              invalidTotal +=
-                ReflectionKernel(this, normals, points, n, lights, scene, o, base, scale, aborted);
+              execution.invalid += ReflectionKernel(
+                this, normals, points, n, lights, scene, o, base, scale, execution.aborted);
             });
         });
     };
@@ -245,7 +224,7 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
         run(float{});
       }
     }
-    if (aborted)
+    if (execution.aborted)
     {
       return false;
     }
@@ -259,10 +238,8 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     }
     return true;
   };
-  const bool ok = li::vtk::detail::ForEachDataSet(input, output, process);
-  return this->FinishExecution(ok,
-    aborted,
-    invalidTotal,
+  return this->ExecuteDataSets(execution,
+    process,
     "have a zero or non-finite normal or non-finite coordinates; their reflection vectors and "
     "cosines were set to 0");
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PhongShaderGenerator.h"
 
+#include "CompositeLeaves.h"
 #include "PhongLightsGLSL.h"
 #include "PhongMapping.h"
 #include "PhongTermsGLSL.h"
@@ -9,7 +10,6 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
@@ -826,18 +826,18 @@ RenderInputCheck CheckRenderInputs(vtkDataObject* input)
     check.InfiniteBounds = HasInfiniteBounds(poly);
     return check;
   }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal() && check.Problem.empty(); it->GoToNextItem())
-  {
-    auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-    const std::string problem = CheckRenderInput(poly);
-    if (!problem.empty())
+  detail::ForEachLeaf(composite,
+    [&check](vtkCompositeDataIterator* it)
     {
-      check.Problem = "block " + std::to_string(it->GetCurrentFlatIndex()) + ": " + problem;
-    }
-    check.InfiniteBounds = check.InfiniteBounds || HasInfiniteBounds(poly);
-  }
+      auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+      const std::string problem = CheckRenderInput(poly);
+      if (!problem.empty())
+      {
+        check.Problem = "block " + std::to_string(it->GetCurrentFlatIndex()) + ": " + problem;
+      }
+      check.InfiniteBounds = check.InfiniteBounds || HasInfiniteBounds(poly);
+      return check.Problem.empty(); // the first bad block is reported
+    });
   return check;
 }
 

@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkReflectionVectors against analytic reflection vectors and cosines, its
-// array options, invalid normals, invalid lights, composite input and SMP.
+// array options, invalid normals, invalid lights, composite input and SMP;
+// and the renderer -> actor -> mapper -> filter -> renderer cycle of both
+// lighting filters (vtkLightingAlgorithm).
 #include "FilterEvents.h"
 
+#include "vtkPhongShading.h"
 #include "vtkReflectionVectors.h"
 
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -15,9 +20,11 @@
 #include "vtkLightCollection.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSphereSource.h"
@@ -101,6 +108,30 @@ vtkDataSet* Execute(vtkReflectionVectors* filter, vtkDataObject* input)
   filter->SetInputData(input);
   filter->Update();
   return vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0));
+}
+
+/// A mapper that draws nothing: an actor's link to a filter, without OpenGL.
+class NullMapper : public vtkPolyDataMapper
+{
+public:
+  static NullMapper* New();
+  vtkTypeMacro(NullMapper, vtkPolyDataMapper);
+  void RenderPiece(vtkRenderer*, vtkActor*) override {}
+
+protected:
+  NullMapper() = default;
+  ~NullMapper() override = default;
+};
+vtkStandardNewMacro(NullMapper);
+
+/// Sets *flag when `object` is deleted (its DeleteEvent).
+void ObserveDeletion(vtkObject* object, bool* flag)
+{
+  vtkNew<vtkCallbackCommand> command;
+  command->SetClientData(flag);
+  command->SetCallback([](vtkObject*, unsigned long, void* clientData, void*)
+    { *static_cast<bool*>(clientData) = true; });
+  object->AddObserver(vtkCommand::DeleteEvent, command);
 }
 } // namespace
 
@@ -461,4 +492,68 @@ TEST(ReflectionVectors, ASelectionWithoutANameMeansTheActiveNormals)
   out = Execute(filter, MakePoints({ glm::dvec3(0) }, { glm::dvec3(0, 0, 1) }));
   EXPECT_GE(events->Errors, 1);
   EXPECT_EQ(out->GetPointData()->GetArray("NdotL_0"), nullptr);
+}
+
+// The renderer holds the actor, whose mapper's input is the filter, which
+// reads the renderer's lights and camera. vtkRenderer and vtkActor do not
+// report their references to VTK's garbage collector, so if the filter held
+// the renderer by a strong reference, neither would ever be deleted (and
+// LeakSanitizer, in Scripts/sanitize.sh, reports the whole scene).
+TEST(LightingAlgorithm, RendererActorMapperFilterCycleIsFreed)
+{
+  for (const bool shading : { false, true })
+  {
+    bool filterDeleted = false;
+    bool rendererDeleted = false;
+    {
+      vtkSmartPointer<vtkLightingAlgorithm> filter;
+      if (shading)
+      {
+        filter = vtkSmartPointer<vtkPhongShading>::New();
+      }
+      else
+      {
+        filter = vtkSmartPointer<vtkReflectionVectors>::New();
+      }
+      filter->SetInputData(MakePoints({ { 0, 0, 0 } }, { { 0, 0, 1 } }));
+      auto renderer = vtkSmartPointer<vtkRenderer>::New();
+      renderer->AddLight(Distant(1, 0, 1));
+      vtkNew<NullMapper> mapper;
+      mapper->SetInputConnection(filter->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      renderer->AddActor(actor);
+      filter->SetRenderer(renderer);
+      ObserveDeletion(filter, &filterDeleted);
+      ObserveDeletion(renderer, &rendererDeleted);
+
+      mapper->Update(); // the filter executes with the renderer's light
+      vtkPointData* pd = mapper->GetInput()->GetPointData();
+      EXPECT_NE(pd->GetArray(shading ? "PhongColor" : "Reflection_0"), nullptr)
+        << "the renderer's light was used";
+      EXPECT_EQ(filter->GetRenderer(), renderer.Get());
+    }
+    EXPECT_TRUE(rendererDeleted) << (shading ? "vtkPhongShading" : "vtkReflectionVectors")
+                                 << ": the renderer outlived its last external reference";
+    EXPECT_TRUE(filterDeleted) << (shading ? "vtkPhongShading" : "vtkReflectionVectors")
+                               << ": the filter outlived its last external reference";
+  }
+}
+
+TEST(LightingAlgorithm, TheRendererIsNotKeptAlive)
+{
+  vtkNew<vtkReflectionVectors> filter;
+  auto input = MakePoints({ { 0, 0, 0 } }, { { 0, 0, 1 } });
+  {
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddLight(Distant(1, 0, 1));
+    filter->SetRenderer(renderer);
+    EXPECT_NE(Execute(filter, input)->GetPointData()->GetArray("Reflection_0"), nullptr);
+  }
+  EXPECT_EQ(filter->GetRenderer(), nullptr) << "a deleted renderer is forgotten";
+  auto events = Watch(filter);
+  filter->Modified();
+  vtkPointData* pd = Execute(filter, input)->GetPointData();
+  EXPECT_EQ(pd->GetArray("Reflection_0"), nullptr) << "no renderer: no lights";
+  EXPECT_EQ(events->Errors, 0);
 }
