@@ -103,7 +103,7 @@ bool CheckVtkFields(vtkLight* light, std::string& error)
 }
 
 /// The VTK field behind a field of li::Light, for error messages.
-const char* VtkFieldOf(const char* coreField, li::LightType type)
+const char* VtkFieldOf(const char* coreField)
 {
   const std::string f = coreField;
   if (f == "ambient")
@@ -122,10 +122,13 @@ const char* VtkFieldOf(const char* coreField, li::LightType type)
   {
     return "Position";
   }
-  if (f == "direction")
+  if (f == "spotAxis")
   {
-    return type == li::LightType::Spot ? "FocalPoint - Position (spot axis)"
-                                       : "Position - FocalPoint (light direction)";
+    return "FocalPoint - Position (spot axis)";
+  }
+  if (f == "toLight")
+  {
+    return "Position - FocalPoint (light direction)";
   }
   if (f == "attenuation")
   {
@@ -278,13 +281,10 @@ bool ConvertLight(vtkLight* light,
   switch (out.type)
   {
     case li::LightType::Ambient:
-      out.direction = glm::dvec3(0, 0, 1);
-      break;
-    case li::LightType::Distant:
-      out.direction = position - focalPoint;
-      break;
     case li::LightType::Point:
-      out.direction = focalPoint - position;
+      break; // no direction
+    case li::LightType::Distant:
+      out.toLight = position - focalPoint;
       break;
     case li::LightType::Spot:
     {
@@ -299,28 +299,21 @@ bool ConvertLight(vtkLight* light,
         error = "Exponent must be >= 0, got " + Format(light->GetExponent());
         return false;
       }
-      out.direction = focalPoint - position;
+      out.spotAxis = focalPoint - position;
       out.cosCutoff = std::cos(cone * M_PI / 180.0);
       break;
     }
   }
-  if (out.type == li::LightType::Point)
-  {
-    // Not used by a point light; keep the core's check of it out of the way
-    // when Position == FocalPoint.
-    out.direction = glm::dvec3(0, 0, 1);
-  }
-
   const li::ParameterCheck check = li::ValidateLight(out);
   if (!check.Ok())
   {
-    const std::string field = VtkFieldOf(check.field, out.type);
+    const std::string field = VtkFieldOf(check.field);
     std::string detail;
     if (std::string(check.field) == "attenuation")
     {
       detail = " must be finite, non-negative and not all zero, got " + Format(out.attenuation);
     }
-    else if (std::string(check.field) == "direction")
+    else if (std::string(check.field) == "toLight" || std::string(check.field) == "spotAxis")
     {
       detail = " must be non-zero: Position " + Format(position) + " and FocalPoint " +
         Format(focalPoint) + " coincide";

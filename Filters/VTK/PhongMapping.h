@@ -16,8 +16,8 @@
  * | Positional, ConeAngle >= 90           | LightType::Point                           |
  * | not Positional                        | LightType::Distant                         |
  * | Position (world, see below)           | light.position (point, spot)               |
- * | Position - FocalPoint                 | light.direction, towards the light (distant) |
- * | FocalPoint - Position                 | light.direction, the spot axis (spot)      |
+ * | Position - FocalPoint                 | light.toLight, towards the light (distant) |
+ * | FocalPoint - Position                 | light.spotAxis, the way it shines (spot)   |
  * | AttenuationValues (a, b, c)           | light.attenuation, 1/(a + b q + c q^2)     |
  * | ConeAngle (half angle, degrees)       | light.cosCutoff = cos(ConeAngle)           |
  * | Exponent                              | light.spotExponent                         |

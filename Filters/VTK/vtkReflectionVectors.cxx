@@ -130,7 +130,7 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     KernelLight kl;
     kl.distant = light.type == li::LightType::Distant;
     kl.position = light.position;
-    kl.toLight = li::SafeNormalize(light.direction).normal;
+    kl.toLight = kl.distant ? li::SafeNormalize(light.toLight).normal : glm::dvec3(0.0);
     lights.push_back(kl);
     lightIndex.push_back(scene.indices[k]);
   }

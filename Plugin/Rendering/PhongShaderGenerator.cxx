@@ -89,6 +89,25 @@ const char* TypeName(li::LightType type)
   return "ambient";
 }
 
+/// The value of li_lightType for a light of `type` in the all-features
+/// shader: the C++ enumerator, the one source of the numbers (the shader
+/// names them with the constants of LightTypeConstants).
+int ShaderLightType(li::LightType type)
+{
+  return static_cast<int>(type);
+}
+
+/// GLSL constants naming the values of li_lightType.
+std::string LightTypeConstants()
+{
+  std::ostringstream os;
+  for (li::LightType type : { li::LightType::Distant, li::LightType::Point, li::LightType::Spot })
+  {
+    os << "const int li_" << TypeName(type) << "Light = " << ShaderLightType(type) << ";\n";
+  }
+  return os.str();
+}
+
 /// A per-type loop function (DistantLights, PointLights, SpotLights) with its tokens replaced.
 std::string TypeLoop(const PhongSignature& s, li::LightType type, int count)
 {
@@ -154,7 +173,7 @@ std::string LightFunctions(const PhongSignature& s)
   }
   if (all)
   {
-    os << Section("AllLights");
+    os << LightTypeConstants() << Section("AllLights");
   }
   else
   {
@@ -228,15 +247,21 @@ glm::dvec3 Unit(const glm::dvec3& v)
 /// Uniform arrays, filled per light.
 struct Arrays
 {
-  std::vector<float> Position, Direction, Diffuse, Specular, Attenuation, Cone;
+  /// ToLight: a distant light's unit vector towards the light. Axis: the unit
+  /// direction the light shines in: a spot light's axis, and in the
+  /// all-features shader, which has one array for both, a distant light's
+  /// -ToLight.
+  std::vector<float> Position, ToLight, Axis, Diffuse, Specular, Attenuation, Cone;
   std::vector<int> Type;
   void Add(const li::Light<double>& light)
   {
-    const glm::dvec3 direction =
-      light.type == li::LightType::Point ? glm::dvec3(0.0) : Unit(light.direction);
+    const bool distant = light.type == li::LightType::Distant;
+    const glm::dvec3 toLight = distant ? Unit(light.toLight) : glm::dvec3(0.0);
+    const glm::dvec3 axis = light.type == li::LightType::Spot ? Unit(light.spotAxis) : -toLight;
     for (const auto& [target, v] :
       { std::pair<std::vector<float>*, glm::dvec3>{ &this->Position, light.position },
-        { &this->Direction, direction },
+        { &this->ToLight, toLight },
+        { &this->Axis, axis },
         { &this->Diffuse, light.diffuse },
         { &this->Specular, light.specular },
         { &this->Attenuation, light.attenuation } })
@@ -247,9 +272,7 @@ struct Arrays
     }
     this->Cone.push_back(static_cast<float>(light.cosCutoff));
     this->Cone.push_back(static_cast<float>(light.spotExponent));
-    this->Type.push_back(light.type == li::LightType::Distant ? 1
-        : light.type == li::LightType::Point                  ? 2
-                                                              : 3);
+    this->Type.push_back(ShaderLightType(light.type));
   }
   int Count() const { return static_cast<int>(this->Type.size()); }
   void Set(vtkShaderProgram* program, const std::string& prefix, bool all) const
@@ -267,16 +290,16 @@ struct Arrays
     program->SetUniform2fv(name("Cone").c_str(), n, this->Cone.data());
     if (all)
     {
-      program->SetUniform3fv(name("Direction").c_str(), n, this->Direction.data());
+      program->SetUniform3fv(name("Axis").c_str(), n, this->Axis.data());
       program->SetUniform1iv(name("Type").c_str(), n, this->Type.data());
     }
     else if (prefix == "li_distant")
     {
-      program->SetUniform3fv(name("Direction").c_str(), n, this->Direction.data());
+      program->SetUniform3fv(name("ToLight").c_str(), n, this->ToLight.data());
     }
     else if (prefix == "li_spot")
     {
-      program->SetUniform3fv(name("Axis").c_str(), n, this->Direction.data());
+      program->SetUniform3fv(name("Axis").c_str(), n, this->Axis.data());
     }
   }
 };
@@ -400,7 +423,8 @@ PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
     }
     li::Light<double> v = light;
     v.position = point(light.position);
-    v.direction = vector(light.direction);
+    v.toLight = vector(light.toLight);
+    v.spotAxis = vector(light.spotAxis);
     this->Lights.push_back(v);
     anySpecularLight = anySpecularLight || li::MaxAbs(light.specular) > 0.0;
     switch (light.type)
@@ -475,7 +499,7 @@ std::string PhongShaderGenerator::UniformDeclarations(const PhongSignature& s, b
     os << "uniform int li_lightCount;\n"
        << "uniform int li_lightType[" << n << "];\n"
        << "uniform vec3 li_lightPosition[" << n << "];\n"
-       << "uniform vec3 li_lightDirection[" << n << "];\n"
+       << "uniform vec3 li_lightAxis[" << n << "];\n"
        << "uniform vec3 li_lightDiffuse[" << n << "];\n"
        << "uniform vec3 li_lightSpecular[" << n << "];\n"
        << "uniform vec3 li_lightAttenuation[" << n << "];\n"
@@ -497,7 +521,7 @@ std::string PhongShaderGenerator::UniformDeclarations(const PhongSignature& s, b
     }
     if (!positional)
     {
-      os << prefix << "Direction" << size;
+      os << prefix << "ToLight" << size;
       return;
     }
     os << prefix << "Position" << size;

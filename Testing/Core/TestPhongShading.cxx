@@ -41,7 +41,7 @@ Light Distant(dvec3 towardsLight, dvec3 ld = dvec3(1), dvec3 ls = dvec3(1))
 {
   Light light;
   light.type = li::LightType::Distant;
-  light.direction = towardsLight;
+  light.toLight = towardsLight;
   light.diffuse = ld;
   light.specular = ls;
   return light;
@@ -60,7 +60,7 @@ Light Spot(dvec3 position, dvec3 axis, double cosCutoff, double exponent)
 {
   Light light = Point(position);
   light.type = li::LightType::Spot;
-  light.direction = axis;
+  light.spotAxis = axis;
   light.cosCutoff = cosCutoff;
   light.spotExponent = exponent;
   return light;
@@ -371,9 +371,9 @@ TEST(ValidateLight, NamesTheInvalidField)
   l = Spot(dvec3(0), dvec3(0, 0, -1), 0.5, -1.0);
   cases.push_back({ "negative exponent", l, li::Status::InvalidParameter, "spotExponent" });
   l = Spot(dvec3(0), dvec3(0), 0.5, 1.0);
-  cases.push_back({ "zero spot axis", l, li::Status::InvalidParameter, "direction" });
+  cases.push_back({ "zero spot axis", l, li::Status::InvalidParameter, "spotAxis" });
   l = Distant(dvec3(0, kNaN, 1));
-  cases.push_back({ "NaN direction", l, li::Status::NonFinite, "direction" });
+  cases.push_back({ "NaN direction", l, li::Status::NonFinite, "toLight" });
   l = Distant(dvec3(0, 0, 1), dvec3(kNaN, 0, 0));
   cases.push_back({ "NaN diffuse colour", l, li::Status::NonFinite, "diffuse" });
   l = Distant(dvec3(0, 0, 1), dvec3(1), dvec3(-1, 0, 0));

@@ -82,13 +82,13 @@ std::vector<li::Light<double>> Lights()
   lights[1].attenuation = dvec3(0.2, 0.08, 0.02);
   lights[2].type = li::LightType::Spot;
   lights[2].position = dvec3(3, -2, 6);
-  lights[2].direction = dvec3(2.2, 0, 1) - lights[2].position;
+  lights[2].spotAxis = dvec3(2.2, 0, 1) - lights[2].position;
   lights[2].diffuse = dvec3(0.6, 0.7, 1.0);
   lights[2].specular = dvec3(1.0);
   lights[2].cosCutoff = std::cos(20.0 * M_PI / 180.0);
   lights[2].spotExponent = 8;
   lights[3].type = li::LightType::Distant;
-  lights[3].direction = dvec3(1, -1, 2);
+  lights[3].toLight = dvec3(1, -1, 2);
   lights[3].diffuse = dvec3(0.35);
   lights[3].specular = dvec3(0.5);
   return lights;
@@ -219,7 +219,7 @@ OIIO::ImageBuf RenderWithVtk(const dvec3& background)
     light->SetColor(l.diffuse.x, l.diffuse.y, l.diffuse.z);
     if (l.type == li::LightType::Distant)
     {
-      light->SetPosition(l.direction.x, l.direction.y, l.direction.z);
+      light->SetPosition(l.toLight.x, l.toLight.y, l.toLight.z);
       light->SetFocalPoint(0, 0, 0);
     }
     else
@@ -227,7 +227,7 @@ OIIO::ImageBuf RenderWithVtk(const dvec3& background)
       light->PositionalOn();
       light->SetPosition(l.position.x, l.position.y, l.position.z);
       light->SetAttenuationValues(l.attenuation.x, l.attenuation.y, l.attenuation.z);
-      const dvec3 f = l.type == li::LightType::Spot ? l.position + l.direction : dvec3(0);
+      const dvec3 f = l.type == li::LightType::Spot ? l.position + l.spotAxis : dvec3(0);
       light->SetFocalPoint(f.x, f.y, f.z);
       light->SetConeAngle(
         l.type == li::LightType::Spot ? std::acos(l.cosCutoff) * 180.0 / M_PI : 180.0);

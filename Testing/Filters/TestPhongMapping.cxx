@@ -87,7 +87,7 @@ TEST(PhongMapping, DefaultLightIsAWhiteDistantLightFromPlusZ)
   EXPECT_TRUE(Near(l.ambient, glm::dvec3(0), 0));
   EXPECT_TRUE(Near(l.diffuse, glm::dvec3(1), 0));
   EXPECT_TRUE(Near(l.specular, glm::dvec3(1), 0));
-  EXPECT_TRUE(Near(glm::normalize(l.direction), glm::dvec3(0, 0, 1), 1e-15));
+  EXPECT_TRUE(Near(glm::normalize(l.toLight), glm::dvec3(0, 0, 1), 1e-15));
   EXPECT_TRUE(li::ValidateLight(l).Ok());
 }
 
@@ -111,7 +111,7 @@ TEST(PhongMapping, DistantDirectionIsPositionMinusFocalPoint)
   light->SetFocalPoint(1, 1, 1);
   const li::Light<double> l = Convert(light);
   EXPECT_EQ(l.type, li::LightType::Distant);
-  EXPECT_TRUE(Near(l.direction, glm::dvec3(0, 1, 2), 1e-15));
+  EXPECT_TRUE(Near(l.toLight, glm::dvec3(0, 1, 2), 1e-15));
 }
 
 TEST(PhongMapping, PositionalWithWideConeIsAPointLight)
@@ -139,7 +139,7 @@ TEST(PhongMapping, PositionalWithConeBelow90IsASpot)
   EXPECT_EQ(l.type, li::LightType::Spot);
   EXPECT_NEAR(l.cosCutoff, 0.5, 1e-15);
   EXPECT_EQ(l.spotExponent, 7);
-  EXPECT_TRUE(Near(l.direction, glm::dvec3(0, 0, -3), 0)) << "axis = FocalPoint - Position";
+  EXPECT_TRUE(Near(l.spotAxis, glm::dvec3(0, 0, -3), 0)) << "axis = FocalPoint - Position";
   EXPECT_TRUE(Near(l.position, glm::dvec3(1, 1, 3), 0));
 }
 
@@ -180,7 +180,7 @@ TEST(PhongMapping, SwitchOffIsAbsentAndKeepsIndices)
   ASSERT_TRUE(li::vtk::ConvertLights(lights, nullptr, out, indices, error)) << error;
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(indices, (std::vector<int>{ 0, 2 }));
-  EXPECT_TRUE(Near(out[1].direction, glm::dvec3(1, 0, 0), 0));
+  EXPECT_TRUE(Near(out[1].toLight, glm::dvec3(1, 0, 0), 0));
   ASSERT_TRUE(li::vtk::ConvertLights(nullptr, nullptr, out, error));
   EXPECT_TRUE(out.empty());
 }
@@ -195,7 +195,7 @@ TEST(PhongMapping, HeadlightFollowsTheCamera)
   light->SetPosition(100, 100, 100); // ignored: VTK moves headlights to the camera
   li::Light<double> l = Convert(light, camera);
   EXPECT_EQ(l.type, li::LightType::Distant);
-  EXPECT_TRUE(Near(l.direction, glm::dvec3(2, 3, 4), 1e-15));
+  EXPECT_TRUE(Near(l.toLight, glm::dvec3(2, 3, 4), 1e-15));
   light->PositionalOn();
   light->SetConeAngle(90);
   l = Convert(light, camera);
@@ -237,7 +237,7 @@ TEST(PhongMapping, CameraLightUsesTheCameraLightTransform)
   light->PositionalOff(); // default FocalPoint (0,0,0) = camera focal point: a headlight direction
   light->SetPosition(0, 0, 1);
   l = Convert(light, camera);
-  EXPECT_TRUE(Near(glm::normalize(l.direction), glm::normalize(glm::dvec3(1, -4, 6)), 1e-12));
+  EXPECT_TRUE(Near(glm::normalize(l.toLight), glm::normalize(glm::dvec3(1, -4, 6)), 1e-12));
 }
 
 TEST(PhongMapping, SceneLightHonoursItsTransformMatrix)

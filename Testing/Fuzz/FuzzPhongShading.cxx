@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     light.diffuse = Colour(in);
     light.specular = Colour(in);
     light.position = Vector(in);
-    light.direction = Vector(in);
+    (light.type == li::LightType::Spot ? light.spotAxis : light.toLight) = Vector(in);
     light.attenuation =
       Vec(in.PlausibleNonNegative(), in.PlausibleNonNegative(), in.PlausibleNonNegative());
     light.cosCutoff = in.PlausibleNonNegative();

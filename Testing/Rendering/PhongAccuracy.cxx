@@ -335,7 +335,7 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
           auto inside = [&light](const glm::dvec3& q)
           {
             const glm::dvec3 l = glm::normalize(light.position - q);
-            return -glm::dot(l, glm::normalize(light.direction)) >= light.cosCutoff;
+            return -glm::dot(l, glm::normalize(light.spotAxis)) >= light.cosCutoff;
           };
           onEdge = onEdge || inside(p - DepthTolerance * d) != inside(p + DepthTolerance * d);
         }

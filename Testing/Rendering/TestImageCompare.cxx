@@ -25,7 +25,7 @@ OIIO::ImageBuf LitSphere()
   material.shininess = 20;
   li::Light<double> light;
   light.type = li::LightType::Distant;
-  light.direction = glm::dvec3(1, 1, 2);
+  light.toLight = glm::dvec3(1, 1, 2);
   const std::vector<li::Light<double>> lights{ light };
   li::ShadingOptions<double> options;
   options.globalAmbient = glm::dvec3(0.2);

@@ -81,7 +81,6 @@ ParameterCheck ValidateLight(const Light<T>& light) noexcept
     }
   }
   const bool positional = light.type == LightType::Point || light.type == LightType::Spot;
-  const bool directed = light.type == LightType::Distant || light.type == LightType::Spot;
   if (positional)
   {
     if (!IsFinite(light.position))
@@ -97,13 +96,14 @@ ParameterCheck ValidateLight(const Light<T>& light) noexcept
       return Fail(Status::InvalidParameter, "attenuation");
     }
   }
-  if (directed)
+  if (light.type == LightType::Distant || light.type == LightType::Spot)
   {
-    const NormalResult<T> d = SafeNormalize(light.direction);
+    const bool distant = light.type == LightType::Distant;
+    const NormalResult<T> d = SafeNormalize(distant ? light.toLight : light.spotAxis);
     if (!d.Ok())
     {
-      return Fail(
-        d.status == Status::NonFinite ? Status::NonFinite : Status::InvalidParameter, "direction");
+      return Fail(d.status == Status::NonFinite ? Status::NonFinite : Status::InvalidParameter,
+        distant ? "toLight" : "spotAxis");
     }
   }
   if (light.type == LightType::Spot)

@@ -52,10 +52,13 @@ struct Light
   Vec3<T> specular{ T(1) }; ///< Ls
   /// Point and spot lights: the light's position.
   Vec3<T> position{ T(0) };
-  /// Distant lights: direction from the surface towards the light.
-  /// Spot lights: the axis, the direction the light shines in.
+  /// Distant lights: the direction from the surface towards the light.
   /// Need not be unit length; must be non-zero.
-  Vec3<T> direction{ T(0), T(0), T(1) };
+  Vec3<T> toLight{ T(0), T(0), T(1) };
+  /// Spot lights: the axis, the direction the light shines in (from the
+  /// light into the scene, as in VTK). Need not be unit length; must be
+  /// non-zero.
+  Vec3<T> spotAxis{ T(0), T(0), T(1) };
   /// (a, b, c) of 1/(a + b q + c q^2); point and spot lights.
   Vec3<T> attenuation{ T(1), T(0), T(0) };
   /// Cosine of the cone's half angle, in [0, 1): spot lights.
@@ -115,7 +118,8 @@ struct ParameterCheck
 
 /**
  * Checks a light against the model's domain: finite, non-negative colours;
- * finite position (point, spot); finite, non-zero direction (distant, spot);
+ * finite position (point, spot); finite, non-zero toLight (distant) and
+ * spotAxis (spot);
  * finite, non-negative attenuation, not all zero (point, spot); cosCutoff in
  * [0, 1) and a finite exponent >= 0 (spot).
  */
@@ -160,7 +164,7 @@ inline Vec3<T> DirectTerm(const Vec3<T>& position,
       return Vec3<T>(T(0));
     case LightType::Distant:
     {
-      const NormalResult<T> d = SafeNormalize(light.direction);
+      const NormalResult<T> d = SafeNormalize(light.toLight);
       l = d.normal;
       break;
     }
@@ -177,7 +181,7 @@ inline Vec3<T> DirectTerm(const Vec3<T>& position,
       factor = Attenuation(light.attenuation, glm::length(toLight));
       if (light.type == LightType::Spot)
       {
-        const Vec3<T> axis = SafeNormalize(light.direction).normal;
+        const Vec3<T> axis = SafeNormalize(light.spotAxis).normal;
         factor *= SpotFactor(-glm::dot(l, axis), light.cosCutoff, light.spotExponent);
       }
       break;

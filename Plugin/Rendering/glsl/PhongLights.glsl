@@ -47,12 +47,12 @@ void AddLightDiffuse(vec3 n, vec3 l, float factor, vec3 Ld, inout vec3 diffuseSu
 }
 
 //LI::Section DistantLights
-// Distant lights: li_distantDirection is the unit vector towards the light.
+// Distant lights: li_distantToLight is the unit vector towards the light.
 void AddDistantLights(vec3 p, vec3 n, vec3 v, inout vec3 diffuseSum, inout vec3 specularSum)
 {
   for (int i = 0; i < @COUNT@; ++i)
   {
-    vec3 l = li_distantDirection[i];
+    vec3 l = li_distantToLight[i];
     float factor = 1.0;
     @ADD@(distant);
   }
@@ -88,23 +88,26 @@ void AddSpotLights(vec3 p, vec3 n, vec3 v, inout vec3 diffuseSum, inout vec3 spe
 
 //LI::Section AllLights
 // The all-features shader (specialization off): one loop over every light,
-// its type a uniform (1 distant, 2 point, 3 spot), attenuation, cone and
-// specular always evaluated.
+// its type a uniform (li_distantLight, li_pointLight or li_spotLight, the
+// constants PhongShaderGenerator declares from li::LightType), attenuation,
+// cone and specular always evaluated. li_lightAxis is the unit direction the
+// light shines in: a spot's axis, the opposite of a distant light's
+// direction towards the light.
 void AddAllLights(vec3 p, vec3 n, vec3 v, inout vec3 diffuseSum, inout vec3 specularSum)
 {
   for (int i = 0; i < li_lightCount; ++i)
   {
     int type = li_lightType[i];
-    vec3 l = li_lightDirection[i];
+    vec3 l = -li_lightAxis[i];
     float factor = 1.0;
-    if (type != 1)
+    if (type != li_distantLight)
     {
       vec3 toLight = li_lightPosition[i] - p;
       l = SafeNormalize(toLight);
       factor = Attenuation(li_lightAttenuation[i], length(toLight));
-      if (type == 3)
+      if (type == li_spotLight)
       {
-        factor *= SpotFactor(dot(-l, li_lightDirection[i]), li_lightCone[i].x, li_lightCone[i].y);
+        factor *= SpotFactor(dot(-l, li_lightAxis[i]), li_lightCone[i].x, li_lightCone[i].y);
       }
     }
     AddLight(n, v, l, factor, li_lightDiffuse[i], li_lightSpecular[i], diffuseSum, specularSum);
