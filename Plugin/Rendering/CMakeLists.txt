@@ -12,6 +12,7 @@ set(shader_files
 set(sources
   PhongShaderGenerator.cxx)
 set(private_headers
+  PhongMapperSettings.h
   PhongShaderGenerator.h)
 
 foreach(shader_file IN LISTS shader_files)

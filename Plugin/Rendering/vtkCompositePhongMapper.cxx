@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCompositePhongMapper.h"
 
+#include "PhongMapperSettings.h"
 #include "PhongShaderGenerator.h"
 
 // vtkCompositeMapperHelper2.h uses vtkHardwareSelector and OpenGL types
@@ -161,161 +162,10 @@ void vtkCompositePhongMapper::Render(vtkRenderer* ren, vtkActor* act)
   this->Superclass::Render(ren, act);
 }
 
-// --- settings -------------------------------------------------------------
-
-void vtkCompositePhongMapper::SetShininess(double shininess)
-{
-  this->Settings->Shininess = shininess; // a uniform: no Modified()
-}
-
-double vtkCompositePhongMapper::GetShininess() const
-{
-  return this->Settings->Shininess;
-}
-
-void vtkCompositePhongMapper::SetSpecularModel(int model)
-{
-  const li::SpecularModel m =
-    model == BLINN_PHONG ? li::SpecularModel::BlinnPhong : li::SpecularModel::Phong;
-  if (this->Settings->Specular != m)
-  {
-    this->Settings->Specular = m;
-    this->Modified();
-  }
-}
-
-int vtkCompositePhongMapper::GetSpecularModel() const
-{
-  return this->Settings->Specular == li::SpecularModel::BlinnPhong ? BLINN_PHONG : PHONG;
-}
-
-void vtkCompositePhongMapper::SetInterpolation(int interpolation)
-{
-  const bool perVertex = interpolation == PER_VERTEX;
-  if (this->Settings->PerVertex != perVertex)
-  {
-    this->Settings->PerVertex = perVertex;
-    this->Modified();
-  }
-}
-
-int vtkCompositePhongMapper::GetInterpolation() const
-{
-  return this->Settings->PerVertex ? PER_VERTEX : PER_FRAGMENT;
-}
-
-void vtkCompositePhongMapper::SetClamp(bool clamp)
-{
-  if (this->Settings->Clamp != clamp)
-  {
-    this->Settings->Clamp = clamp;
-    this->Modified();
-  }
-}
-
-bool vtkCompositePhongMapper::GetClamp() const
-{
-  return this->Settings->Clamp;
-}
-
-void vtkCompositePhongMapper::SetUseGlobalAmbient(bool use)
-{
-  this->Settings->UseGlobalAmbient = use; // a uniform: no Modified()
-}
-
-bool vtkCompositePhongMapper::GetUseGlobalAmbient() const
-{
-  return this->Settings->UseGlobalAmbient;
-}
-
-void vtkCompositePhongMapper::SetGlobalAmbient(double r, double g, double b)
-{
-  this->Settings->GlobalAmbient = glm::dvec3(r, g, b); // a uniform: no Modified()
-}
-
-void vtkCompositePhongMapper::GetGlobalAmbient(double rgb[3]) const
-{
-  const glm::dvec3& g = this->Settings->GlobalAmbient;
-  rgb[0] = g.x;
-  rgb[1] = g.y;
-  rgb[2] = g.z;
-}
-
-void vtkCompositePhongMapper::SetMaximumNumberOfLights(int count)
-{
-  count = std::max(1, std::min(li::vtk::PhongShaderGenerator::MaximumNumberOfLights, count));
-  if (this->Settings->MaximumNumberOfLights != count)
-  {
-    this->Settings->MaximumNumberOfLights = count;
-    this->Modified();
-  }
-}
-
-int vtkCompositePhongMapper::GetMaximumNumberOfLights() const
-{
-  return this->Settings->MaximumNumberOfLights;
-}
-
-int vtkCompositePhongMapper::GetLightLimit() const
-{
-  return this->Statistics->LightLimit;
-}
-
-void vtkCompositePhongMapper::SetSpecialization(bool specialize)
-{
-  if (this->Settings->Specialize != specialize)
-  {
-    this->Settings->Specialize = specialize;
-    this->Modified();
-  }
-}
-
-bool vtkCompositePhongMapper::GetSpecialization() const
-{
-  return this->Settings->Specialize;
-}
-
-int vtkCompositePhongMapper::GetShaderRebuildCount() const
-{
-  return this->Statistics->RebuildCount;
-}
-
-std::string vtkCompositePhongMapper::GetLastFragmentShaderSource() const
-{
-  return this->Statistics->LastFragmentSource;
-}
-
-std::string vtkCompositePhongMapper::GetLastVertexShaderSource() const
-{
-  return this->Statistics->LastVertexSource;
-}
-
-std::string vtkCompositePhongMapper::GetShaderSignature() const
-{
-  return this->Statistics->LastSignature;
-}
-
-void vtkCompositePhongMapper::ShallowCopy(vtkAbstractMapper* mapper)
-{
-  if (auto* other = vtkCompositePhongMapper::SafeDownCast(mapper))
-  {
-    *this->Settings = *other->Settings; // the settings, not the statistics
-    this->Modified();
-  }
-  this->Superclass::ShallowCopy(mapper);
-}
+LI_DEFINE_PHONG_MAPPER_SETTINGS(vtkCompositePhongMapper, Settings, Statistics)
 
 void vtkCompositePhongMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const li::vtk::PhongSettings& s = *this->Settings;
-  os << indent << "Shininess: " << s.Shininess << "\n"
-     << indent
-     << "SpecularModel: " << (s.Specular == li::SpecularModel::Phong ? "Phong" : "BlinnPhong")
-     << "\n"
-     << indent << "Interpolation: " << (s.PerVertex ? "PerVertex" : "PerFragment") << "\n"
-     << indent << "Clamp: " << s.Clamp << "\n"
-     << indent << "UseGlobalAmbient: " << s.UseGlobalAmbient << "\n"
-     << indent << "Specialization: " << s.Specialize << "\n"
-     << indent << "ShaderRebuildCount: " << this->Statistics->RebuildCount << "\n";
+  li::vtk::PrintPhongSettings(os, indent, *this->Settings, *this->Statistics);
 }
