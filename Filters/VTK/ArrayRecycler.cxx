@@ -31,8 +31,9 @@ constexpr std::size_t kHugePage = std::size_t(2) << 20;
  * from 2 MiB up, on a 2 MiB boundary with transparent huge pages requested
  * for its whole 2 MiB blocks (Linux): 512 times fewer page faults on first
  * touch and fewer TLB misses over the 10-30 output streams of a pass (the
- * first execution's cost is in the benchmark's `first ms` column). The unused part of an alignment is never touched, so it
- * costs address space, not memory. The array frees the block with free().
+ * first execution's cost is in the benchmark's `first ms` column). The
+ * unused part of an alignment is never touched, so it costs address space,
+ * not memory. The array frees the block with free().
  */
 template<typename ArrayT>
 vtkSmartPointer<vtkDataArray> NewAlignedArray(int components, vtkIdType tuples)
