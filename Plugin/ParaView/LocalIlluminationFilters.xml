@@ -1,3 +1,69 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The properties Reflection Vectors and Phong Shading (CPU) share, those of
+     their common superclass vtkLightingAlgorithm, are written once, as the
+     entities below, and included in both proxies where they stand
+     (&LightingInputs; and so on): one definition, the same names, defaults,
+     documentation and panel order in both, and complete help pages (ParaView
+     5.11 generates those from this file as written, so properties a proxy
+     inherits through base_proxygroup/base_proxyname would be missing from
+     them). -->
+<!DOCTYPE ServerManagerConfiguration [
+<!ENTITY LightingInputs '
+      <InputProperty command="SetInputConnection" name="Input">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain attribute_type="point" name="input_normals" number_of_components="3" />
+        <Documentation>Any dataset with point normals.</Documentation>
+      </InputProperty>
+      <StringVectorProperty command="SetInputArrayToProcess" element_types="0 0 0 0 2" label="Normals" name="SelectInputNormals" number_of_elements="5">
+        <ArrayListDomain attribute_type="Normals" input_domain_name="input_normals" name="array_list">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point normals n (3 components; need not be unit length). Default: the active normals.</Documentation>
+      </StringVectorProperty>
+      <ProxyProperty clean_command="RemoveAllLights" command="AddLight" name="Lights" repeatable="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="additional_lights" />
+        </ProxyGroupDomain>
+        <Documentation>
+          The lights, as made by AddLight(view=...) in Python or the Light
+          Inspector: pass a view&#39;s lights with Lights=GetLights(view) or
+          Lights=view.AdditionalLights. Type, colours (ambient, diffuse,
+          specular) times intensity, position, focal point, cone angle, spot
+          exponent and attenuation are mapped as the Phong Surface does.
+          Default: none.
+        </Documentation>
+      </ProxyProperty>
+      <DoubleVectorProperty command="SetEyePosition" default_values="0 0 1" name="EyePosition" label="Eye Position" number_of_elements="3">
+        <Documentation>The viewer&#39;s position (use the view&#39;s CameraPosition). It also places headlights. Default: (0, 0, 1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetEyeFocalPoint" default_values="0 0 0" name="EyeFocalPoint" label="Eye Focal Point" number_of_elements="3" panel_visibility="advanced">
+        <Documentation>Where the viewer looks (the view&#39;s CameraFocalPoint); orients headlights and camera lights. Default: (0, 0, 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetEyeViewUp" default_values="0 1 0" name="EyeViewUp" label="Eye View Up" number_of_elements="3" panel_visibility="advanced">
+        <Documentation>The viewer&#39;s up direction (the view&#39;s CameraViewUp), for camera lights. Default: (0, 1, 0).</Documentation>
+      </DoubleVectorProperty>
+'>
+<!ENTITY LightingReportInvalid '
+      <IntVectorProperty command="SetReportInvalid" default_values="0" name="ReportInvalid" label="Report Invalid" number_of_elements="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Add uint8 InvalidNormals. Default: off.</Documentation>
+      </IntVectorProperty>
+'>
+<!ENTITY LightingReuseOutputArrays '
+      <IntVectorProperty command="SetReuseOutputArrays" default_values="1" name="ReuseOutputArrays" label="Reuse Output Arrays" number_of_elements="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write a re-execution (a light or the camera moved) into the memory of the arrays of an earlier one once nothing else holds them, instead of allocating new ones: no allocation or page faults. Arrays still in use downstream are never written. Keeps at most the arrays of the last two executions. Default: on.</Documentation>
+      </IntVectorProperty>
+'>
+]>
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <!-- ================================================================ -->
@@ -169,47 +235,7 @@
         eye; optionally ViewReflection, the eye vector reflected about n. Zero
         or NaN normals give zero vectors and are counted in a warning.
       </Documentation>
-      <InputProperty command="SetInputConnection" name="Input">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources" />
-          <Group name="filters" />
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkDataSet" />
-        </DataTypeDomain>
-        <InputArrayDomain attribute_type="point" name="input_normals" number_of_components="3" />
-        <Documentation>Any dataset with point normals.</Documentation>
-      </InputProperty>
-      <StringVectorProperty command="SetInputArrayToProcess" element_types="0 0 0 0 2" label="Normals" name="SelectInputNormals" number_of_elements="5">
-        <ArrayListDomain attribute_type="Normals" input_domain_name="input_normals" name="array_list">
-          <RequiredProperties>
-            <Property function="Input" name="Input" />
-          </RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>The point normals n (3 components; need not be unit length). Default: the active normals.</Documentation>
-      </StringVectorProperty>
-      <ProxyProperty clean_command="RemoveAllLights" command="AddLight" name="Lights" repeatable="1">
-        <ProxyGroupDomain name="groups">
-          <Group name="additional_lights" />
-        </ProxyGroupDomain>
-        <Documentation>
-          The lights, as made by AddLight(view=...) in Python or the Light
-          Inspector: pass a view's lights with Lights=GetLights(view) or
-          Lights=view.AdditionalLights. Type, colours (ambient, diffuse,
-          specular) times intensity, position, focal point, cone angle, spot
-          exponent and attenuation are mapped as the Phong Surface does.
-          Default: none.
-        </Documentation>
-      </ProxyProperty>
-      <DoubleVectorProperty command="SetEyePosition" default_values="0 0 1" name="EyePosition" label="Eye Position" number_of_elements="3">
-        <Documentation>The viewer's position (use the view's CameraPosition). It also places headlights. Default: (0, 0, 1).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty command="SetEyeFocalPoint" default_values="0 0 0" name="EyeFocalPoint" label="Eye Focal Point" number_of_elements="3" panel_visibility="advanced">
-        <Documentation>Where the viewer looks (the view's CameraFocalPoint); orients headlights and camera lights. Default: (0, 0, 0).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty command="SetEyeViewUp" default_values="0 1 0" name="EyeViewUp" label="Eye View Up" number_of_elements="3" panel_visibility="advanced">
-        <Documentation>The viewer's up direction (the view's CameraViewUp), for camera lights. Default: (0, 1, 0).</Documentation>
-      </DoubleVectorProperty>
+      &LightingInputs;
       <IntVectorProperty command="SetComputeReflection" default_values="1" name="ComputeReflection" label="Compute Reflection" number_of_elements="1">
         <BooleanDomain name="bool" />
         <Documentation>Add Reflection_i. Default: on.</Documentation>
@@ -226,10 +252,7 @@
         <BooleanDomain name="bool" />
         <Documentation>Add ViewReflection = 2(v.n)n - v. Default: off.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty command="SetReportInvalid" default_values="0" name="ReportInvalid" label="Report Invalid" number_of_elements="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Add uint8 InvalidNormals. Default: off.</Documentation>
-      </IntVectorProperty>
+      &LightingReportInvalid;
       <IntVectorProperty command="SetOutputPrecision" default_values="2" name="OutputPrecision" label="Output Precision" number_of_elements="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry text="Single" value="0" />
@@ -238,10 +261,7 @@
         </EnumerationDomain>
         <Documentation>Precision of the output vectors. Default: that of the normals.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty command="SetReuseOutputArrays" default_values="1" name="ReuseOutputArrays" label="Reuse Output Arrays" number_of_elements="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write a re-execution (a light or the camera moved) into the memory of the arrays of an earlier one once nothing else holds them, instead of allocating new ones: no allocation or page faults. Arrays still in use downstream are never written. Keeps at most the arrays of the last two executions. Default: on.</Documentation>
-      </IntVectorProperty>
+      &LightingReuseOutputArrays;
       <Hints>
         <ShowInMenu category="Local Illumination" />
       </Hints>
@@ -256,47 +276,7 @@
         ks Ls max(0, r.v)^alpha), per channel, clamped to [0, 1] unless Clamp
         is off. It is the exact twin of the Phong Surface representation.
       </Documentation>
-      <InputProperty command="SetInputConnection" name="Input">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources" />
-          <Group name="filters" />
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkDataSet" />
-        </DataTypeDomain>
-        <InputArrayDomain attribute_type="point" name="input_normals" number_of_components="3" />
-        <Documentation>Any dataset with point normals.</Documentation>
-      </InputProperty>
-      <StringVectorProperty command="SetInputArrayToProcess" element_types="0 0 0 0 2" label="Normals" name="SelectInputNormals" number_of_elements="5">
-        <ArrayListDomain attribute_type="Normals" input_domain_name="input_normals" name="array_list">
-          <RequiredProperties>
-            <Property function="Input" name="Input" />
-          </RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>The point normals n (3 components; need not be unit length). Default: the active normals.</Documentation>
-      </StringVectorProperty>
-      <ProxyProperty clean_command="RemoveAllLights" command="AddLight" name="Lights" repeatable="1">
-        <ProxyGroupDomain name="groups">
-          <Group name="additional_lights" />
-        </ProxyGroupDomain>
-        <Documentation>
-          The lights, as made by AddLight(view=...) in Python or the Light
-          Inspector: pass a view's lights with Lights=GetLights(view) or
-          Lights=view.AdditionalLights. Type, colours (ambient, diffuse,
-          specular) times intensity, position, focal point, cone angle, spot
-          exponent and attenuation are mapped as the Phong Surface does.
-          Default: none.
-        </Documentation>
-      </ProxyProperty>
-      <DoubleVectorProperty command="SetEyePosition" default_values="0 0 1" name="EyePosition" label="Eye Position" number_of_elements="3">
-        <Documentation>The viewer's position (use the view's CameraPosition). It also places headlights. Default: (0, 0, 1).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty command="SetEyeFocalPoint" default_values="0 0 0" name="EyeFocalPoint" label="Eye Focal Point" number_of_elements="3" panel_visibility="advanced">
-        <Documentation>Where the viewer looks (the view's CameraFocalPoint); orients headlights and camera lights. Default: (0, 0, 0).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty command="SetEyeViewUp" default_values="0 1 0" name="EyeViewUp" label="Eye View Up" number_of_elements="3" panel_visibility="advanced">
-        <Documentation>The viewer's up direction (the view's CameraViewUp), for camera lights. Default: (0, 1, 0).</Documentation>
-      </DoubleVectorProperty>
+      &LightingInputs;
       <DoubleVectorProperty command="SetAmbient" default_values="0" name="Ambient" number_of_elements="1">
         <DoubleRangeDomain min="0" max="1" name="range" />
         <Documentation>ka = Ambient x Ambient Color. Default: 0.</Documentation>
@@ -347,14 +327,8 @@
         <BooleanDomain name="bool" />
         <Documentation>Also add PhongColorRGB (uint8), set as active scalars, for direct display with Map Scalars off. Default: on.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty command="SetReportInvalid" default_values="0" name="ReportInvalid" label="Report Invalid" number_of_elements="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Add uint8 InvalidNormals. Default: off.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty command="SetReuseOutputArrays" default_values="1" name="ReuseOutputArrays" label="Reuse Output Arrays" number_of_elements="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write a re-execution (a light or the camera moved) into the memory of the arrays of an earlier one once nothing else holds them, instead of allocating new ones: no allocation or page faults. Arrays still in use downstream are never written. Keeps at most the arrays of the last two executions. Default: on.</Documentation>
-      </IntVectorProperty>
+      &LightingReportInvalid;
+      &LightingReuseOutputArrays;
       <Hints>
         <ShowInMenu category="Local Illumination" />
       </Hints>
