@@ -17,7 +17,8 @@ std::vector<li::Light<double>> MakeLights(li::LightType type, int count)
     li::Light<double> light;
     light.type = type;
     light.position = glm::dvec3(2.0 + i, 1.0, 3.0);
-    light.direction = type == li::LightType::Spot ? glm::dvec3(-1, -0.5, -1) : glm::dvec3(1, 1, 1);
+    light.toLight = glm::dvec3(1, 1, 1);
+    light.spotAxis = glm::dvec3(-1, -0.5, -1);
     light.attenuation = glm::dvec3(1, 0.1, 0.01);
     light.cosCutoff = 0.5;
     light.spotExponent = 4;

@@ -61,7 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     light.diffuse = Colour(in);
     light.specular = Colour(in);
     light.position = Vector(in);
-    light.direction = Vector(in);
+    (light.type == li::LightType::Spot ? light.spotAxis : light.toLight) = Vector(in);
     light.attenuation = Colour(in); // three non-negative values
     light.cosCutoff = in.PlausibleNonNegative();
     light.spotExponent = in.PlausibleNonNegative(128);
