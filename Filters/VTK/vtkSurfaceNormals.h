@@ -118,7 +118,8 @@ public:
    * 1.3e-4/4.5e-4 degrees, against 3.9e-4/0.015 (uniform), 6.3e-4/0.014
    * (area) and 3.0e-4/0.0019 (angle); with vertices jittered by a quarter
    * edge 1.5e-4/1.0e-3 against 0.025/0.077, 0.040/0.13 and 0.017/0.058
-   * (PLATFORM.md). It costs one division per corner more than AREA.
+   * (icospheres; Testing/Benchmarks/REPORT.md has the current figures).
+   * It costs one division per corner more than AREA.
    */
   vtkSetClampMacro(WeightingMode, int, UNIFORM, MAX);
   vtkGetMacro(WeightingMode, int);

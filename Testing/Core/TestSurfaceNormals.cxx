@@ -565,8 +565,10 @@ TEST(SurfaceNormalsAccuracy, JitteredIcospheres)
 
 TEST(SurfaceNormalsAccuracy, ReferenceFiguresAtOneMillionTriangles)
 {
-  // Level 8: 1.3M triangles; PLATFORM.md lists the figures of other
-  // implementations at 1M. All weightings converge; Max is exact.
+  // Level 8: 1.3M triangles. On a 1M-triangle icosphere the max errors are
+  // about 0.015 (uniform), 0.014 (area), 0.0019 (angle) and 4.5e-4 degrees
+  // (Max); with the vertices jittered by a quarter edge 0.077, 0.13, 0.058 and
+  // 1.0e-3. All weightings converge; Max is exact.
   for (bool jitter : { false, true })
   {
     Mesh m = Icosphere(8);
@@ -595,7 +597,7 @@ TEST(SurfaceNormalsAccuracy, ReferenceFiguresAtOneMillionTriangles)
       e[3].maxDeg);
     EXPECT_LE(e[3].maxDeg, 1e-3);
     EXPECT_LT(e[2].meanDeg, e[0].meanDeg);
-    // Of the order of PLATFORM.md's reference figures (generous factor: the
+    // Of the order of the 1M-triangle figures above (generous factor: the
     // meshes differ in detail).
     EXPECT_LT(e[0].maxDeg, jitter ? 0.5 : 0.05);
     EXPECT_LT(e[2].maxDeg, jitter ? 0.5 : 0.05);

@@ -23,13 +23,23 @@ else()
   li_tests_left_out("VTK::FiltersParallelDIY2 not found: the ghost-cell tests of TestSurfaceNormals skipped")
 endif()
 li_add_gtest(TestSurfaceNormals
-  SOURCES TestSurfaceNormals.cxx
+  SOURCES TestSurfaceNormals.cxx ${PROJECT_SOURCE_DIR}/Testing/Core/Reference/ReferenceTopology.cxx
   LIBRARIES LocalIllumination::Filters LocalIllumination::Core LocalIlluminationTestHeaders VTK::FiltersCore VTK::FiltersSources
     VTK::CommonDataModel VTK::CommonExecutionModel ${_li_surface_normals_ghosts}
   LABELS filters)
 if(TARGET VTK::FiltersParallelDIY2)
   target_compile_definitions(TestSurfaceNormals PRIVATE LI_HAVE_GHOST_CELLS_GENERATOR)
 endif()
+# The reference topology (Testing/Core/Reference), the benchmark's mesh
+# readers and CGAL's real meshes (unpacked by Scripts/setup.sh).
+target_include_directories(TestSurfaceNormals PRIVATE
+  ${PROJECT_SOURCE_DIR}/Testing/Core ${PROJECT_SOURCE_DIR}/Testing/Benchmarks)
+set(LOCALILLUMINATION_REAL_MESHES "${CMAKE_BINARY_DIR}/_deps/cgal-meshes" CACHE PATH
+  "CGAL's data/meshes (Debian's libcgal-demo, unpacked by Scripts/setup.sh) for the real-mesh tests")
+if(NOT EXISTS "${LOCALILLUMINATION_REAL_MESHES}/refined_elephant.off")
+  li_tests_left_out("no CGAL meshes in ${LOCALILLUMINATION_REAL_MESHES}: SurfaceNormals.RealMeshes* will fail (run Scripts/setup.sh)")
+endif()
+target_compile_definitions(TestSurfaceNormals PRIVATE LI_REAL_MESHES="${LOCALILLUMINATION_REAL_MESHES}")
 
 li_add_gtest(TestPhongLobeSource
   SOURCES TestPhongLobeSource.cxx

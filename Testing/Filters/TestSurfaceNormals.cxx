@@ -29,11 +29,15 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkSphereSource.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkStripper.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "BenchMeshes.h"
+#include "BenchVtkMesh.h"
+#include "Reference/ReferenceTopology.h"
 #include "li/MeshTopology.h"
 
 #ifdef LI_HAVE_GHOST_CELLS_GENERATOR
@@ -44,7 +48,9 @@
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -1392,4 +1398,316 @@ TEST(SurfaceNormals, UnstructuredGridInputSaysToExtractTheSurface)
   EXPECT_GE(events->Errors, 1);
   EXPECT_NE(events->Messages.find("vtkUnstructuredGrid: apply Extract Surface"), std::string::npos)
     << events->Messages;
+}
+
+// --- Real meshes against the reference implementation ------------------------
+// vtkSurfaceNormals with its defaults (Max, Splitting at 30 degrees,
+// Consistency) must give, bit for bit and for any thread count, what the
+// first implementation of the topology (Testing/Core/Reference) gives through
+// the same kernels: the same points, polygons and normals.
+namespace
+{
+struct DefaultsOutput
+{
+  std::vector<float> points;
+  std::vector<std::int64_t> connectivity;
+  std::vector<float> normals;
+};
+
+/// The defaults pipeline on the reference topology, serial.
+DefaultsOutput ReferenceDefaults(const bench::Mesh& mesh)
+{
+  const std::size_t n = mesh.points.size();
+  const li::PolygonCells cells{ mesh.offsets, mesh.connectivity };
+  const li::Span<const li::Vec3<float>> points(mesh.points.data(), n);
+  const li::reference::PolygonTopology topology(n, cells);
+  std::vector<std::uint8_t> reversed(cells.Size());
+  li::reference::OrientConsistently(topology, true, reversed);
+  const std::vector<std::int64_t> oriented = li::reference::ReverseCells(cells, reversed);
+  const li::PolygonCells orientedCells{ mesh.offsets, oriented };
+  std::vector<li::Vec3<float>> faceNormals(cells.Size());
+  li::FaceNormals<float, float>(points, orientedCells, faceNormals, 1);
+  const li::reference::SharpEdgeSplit split =
+    li::reference::SplitSharpEdges<float>(topology, oriented, faceNormals, 30.0, 1);
+  std::vector<li::Vec3<float>> outPoints(split.originalPoint.size());
+  for (std::size_t i = 0; i < outPoints.size(); ++i)
+  {
+    outPoints[i] = mesh.points[static_cast<std::size_t>(split.originalPoint[i])];
+  }
+  std::vector<li::Vec3<float>> normals(outPoints.size());
+  li::NormalsOptions options; // Max, double sums, 1 thread
+  li::PointNormals<float, float>(
+    outPoints, li::PolygonCells{ mesh.offsets, split.connectivity }, options, normals);
+  DefaultsOutput out;
+  out.points.assign(&outPoints.data()->x, &outPoints.data()->x + 3 * outPoints.size());
+  out.connectivity = split.connectivity;
+  out.normals.assign(&normals.data()->x, &normals.data()->x + 3 * normals.size());
+  return out;
+}
+
+DefaultsOutput FilterDefaults(vtkPolyData* input, int threads)
+{
+  vtkNew<vtkSurfaceNormals> f;
+  f->SetNumberOfThreads(threads);
+  vtkSmartPointer<vtkPolyData> out = RunFilter(f, input);
+  DefaultsOutput result;
+  auto* p = vtkFloatArray::SafeDownCast(out->GetPoints()->GetData());
+  auto* n = vtkFloatArray::SafeDownCast(out->GetPointData()->GetNormals());
+  if (!p || !n)
+  {
+    ADD_FAILURE() << "float points and normals expected";
+    return result;
+  }
+  result.points.assign(p->GetPointer(0), p->GetPointer(0) + 3 * p->GetNumberOfTuples());
+  result.normals.assign(n->GetPointer(0), n->GetPointer(0) + 3 * n->GetNumberOfTuples());
+  vtkCellArray* polys = out->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    polys->GetCellAtId(c, ids);
+    result.connectivity.insert(result.connectivity.end(), ids->begin(), ids->end());
+  }
+  return result;
+}
+
+void ExpectSameDefaults(const DefaultsOutput& a,
+  const DefaultsOutput& b,
+  const std::string& context)
+{
+  ASSERT_EQ(a.points.size(), b.points.size()) << context << ": point count";
+  EXPECT_TRUE(std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(float)) == 0)
+    << context << ": points";
+  EXPECT_EQ(a.connectivity, b.connectivity) << context << ": polygons";
+  ASSERT_EQ(a.normals.size(), b.normals.size()) << context;
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.normals.size(); ++i)
+  {
+    differing += std::memcmp(&a.normals[i], &b.normals[i], sizeof(float)) != 0;
+  }
+  EXPECT_EQ(differing, 0u) << context << ": normal components not bit-identical";
+}
+
+/// Every other cell reversed (fixed pattern), so Consistency has work to do.
+void FlipEveryThirdCell(bench::Mesh& mesh)
+{
+  for (std::size_t c = 0; c < mesh.Cells(); c += 3)
+  {
+    std::reverse(
+      mesh.connectivity.begin() + mesh.offsets[c], mesh.connectivity.begin() + mesh.offsets[c + 1]);
+  }
+}
+} // namespace
+
+TEST(SurfaceNormals, RealMeshesMatchTheReferenceForAnyThreadCount)
+{
+  // CGAL's meshes (Debian's libcgal-demo, unpacked by Scripts/setup.sh): the
+  // benchmark's real meshes, sharp CAD edges, holes, polygons.
+  const char* const names[] = { "fandisk",
+    "fandisk_large",
+    "armadillo",
+    "bunny00",
+    "refined_elephant",
+    "mech-holes-shark",
+    "holes",
+    "polygon_mesh",
+    "mpi",
+    "double-torus-example" };
+  for (const char* name : names)
+  {
+    const std::string file = std::string(LI_REAL_MESHES) + "/" + name + ".off";
+    bench::Mesh mesh;
+    try
+    {
+      mesh = bench::ReadOff(file, name);
+    }
+    catch (const std::exception& e)
+    {
+      ADD_FAILURE() << e.what() << " (Scripts/setup.sh unpacks CGAL's meshes)";
+      continue;
+    }
+    for (const bool scrambled : { false, true })
+    {
+      if (scrambled)
+      {
+        FlipEveryThirdCell(mesh);
+      }
+      const DefaultsOutput reference = ReferenceDefaults(mesh);
+      vtkSmartPointer<vtkPolyData> input = bench::WrapMesh(mesh);
+      for (const int threads : { 1, 2, 3 })
+      {
+        ExpectSameDefaults(FilterDefaults(input, threads),
+          reference,
+          std::string(name) + (scrambled ? " (every third cell flipped)" : "") + ", " +
+            std::to_string(threads) + " threads");
+      }
+    }
+  }
+}
+
+TEST(SurfaceNormals, StressMeshesMatchTheReferenceForAnyThreadCount)
+{
+  // A jittered, partly quad sphere with random extra polygons over its
+  // points (repeated ids, fins on existing edges), some cells flipped.
+  for (unsigned seed = 1; seed <= 6; ++seed)
+  {
+    std::mt19937 rng(seed);
+    bench::Mesh mesh = bench::UVSphere(8 + 4 * static_cast<int>(seed));
+    const auto n = static_cast<std::int64_t>(mesh.points.size());
+    std::uniform_int_distribution<std::int64_t> point(0, n - 1);
+    std::uniform_int_distribution<std::size_t> anyCell(0, mesh.Cells() - 1);
+    for (int extra = 0; extra < 10 * static_cast<int>(seed); ++extra)
+    {
+      const std::size_t c = anyCell(rng);
+      const std::int64_t a = mesh.connectivity[mesh.offsets[c]];
+      const std::int64_t b = mesh.connectivity[mesh.offsets[c] + 1];
+      if (extra % 3 == 0)
+      {
+        mesh.connectivity.insert(mesh.connectivity.end(), { a, b, point(rng) }); // a fin
+      }
+      else if (extra % 3 == 1)
+      {
+        mesh.connectivity.insert(mesh.connectivity.end(), { a, point(rng), point(rng), a, b });
+      }
+      else
+      {
+        mesh.connectivity.insert(mesh.connectivity.end(), { point(rng), point(rng), point(rng) });
+      }
+      mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
+    }
+    std::bernoulli_distribution coin(0.3);
+    for (std::size_t c = 0; c < mesh.Cells(); ++c)
+    {
+      if (coin(rng))
+      {
+        std::reverse(mesh.connectivity.begin() + mesh.offsets[c],
+          mesh.connectivity.begin() + mesh.offsets[c + 1]);
+      }
+    }
+    const DefaultsOutput reference = ReferenceDefaults(mesh);
+    vtkSmartPointer<vtkPolyData> input = bench::WrapMesh(mesh);
+    for (const int threads : { 1, 2, 3 })
+    {
+      ExpectSameDefaults(FilterDefaults(input, threads),
+        reference,
+        "seed " + std::to_string(seed) + ", " + std::to_string(threads) + " threads");
+    }
+  }
+}
+
+// --- The topology cache ------------------------------------------------------
+namespace
+{
+/// A closed, consistently oriented mesh with sharp edges: the cube, 12
+/// triangles on 8 shared points.
+vtkSmartPointer<vtkPolyData> SharpMesh()
+{
+  vtkNew<vtkCubeSource> cube;
+  vtkSmartPointer<vtkPolyData> mesh = Merged(cube, true);
+  return mesh;
+}
+
+std::vector<double> AllNormals(vtkPolyData* out)
+{
+  std::vector<double> values;
+  vtkDataArray* n = out->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; i < n->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      values.push_back(n->GetComponent(i, c));
+    }
+  }
+  return values;
+}
+
+/// A fresh filter's output, for comparison.
+vtkSmartPointer<vtkPolyData> Fresh(vtkPolyData* input)
+{
+  vtkNew<vtkSurfaceNormals> f;
+  return RunFilter(f, input);
+}
+} // namespace
+
+TEST(SurfaceNormals, TopologyIsReusedWhenOnlyThePointsMove)
+{
+  vtkSmartPointer<vtkPolyData> mesh = SharpMesh();
+  vtkNew<vtkSurfaceNormals> f;
+  RunFilter(f, mesh);
+  EXPECT_EQ(f->GetNumberOfReusedTopologies(), 0);
+  // A deforming mesh: new coordinates, the same cells.
+  for (int step = 1; step <= 3; ++step)
+  {
+    vtkPoints* points = mesh->GetPoints();
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      points->GetPoint(i, p);
+      points->SetPoint(i, p[0] * (1 + 0.2 * step * p[1]), p[1], p[2] + 0.1 * step * p[0]);
+    }
+    points->Modified();
+    vtkSmartPointer<vtkPolyData> out = RunFilter(f, mesh);
+    EXPECT_EQ(f->GetNumberOfReusedTopologies(), 1) << "step " << step;
+    vtkSmartPointer<vtkPolyData> fresh = Fresh(mesh);
+    EXPECT_EQ(out->GetNumberOfPoints(), fresh->GetNumberOfPoints()) << "step " << step;
+    EXPECT_EQ(CellsOf(out->GetPolys()), CellsOf(fresh->GetPolys())) << "step " << step;
+    EXPECT_EQ(AllNormals(out), AllNormals(fresh)) << "step " << step;
+  }
+}
+
+TEST(SurfaceNormals, TopologyIsRebuiltWhenTheCellsChange)
+{
+  vtkSmartPointer<vtkPolyData> mesh = SharpMesh();
+  vtkNew<vtkSurfaceNormals> f;
+  RunFilter(f, mesh);
+  // A new cell array: the same triangles in reverse order, which renumbers
+  // the cells (and so the output polygons).
+  Cells cells = CellsOf(mesh->GetPolys());
+  std::reverse(cells.begin(), cells.end());
+  mesh->SetPolys(ToCellArray(cells));
+  vtkSmartPointer<vtkPolyData> out = RunFilter(f, mesh);
+  EXPECT_EQ(f->GetNumberOfReusedTopologies(), 0);
+  EXPECT_EQ(CellsOf(out->GetPolys()), CellsOf(Fresh(mesh)->GetPolys()));
+  EXPECT_EQ(AllNormals(out), AllNormals(Fresh(mesh)));
+  // The same cell array edited in place, then Modified(): rebuilt too.
+  vtkCellArray* polys = mesh->GetPolys();
+  ASSERT_TRUE(polys->IsStorage64Bit());
+  vtkTypeInt64Array* connectivity = polys->GetConnectivityArray64();
+  // Flip one triangle (not the first, which the traversal keeps) in place:
+  // Consistency must turn it back, which a stale Consistency result (nothing
+  // to reverse) would not.
+  std::swap(connectivity->GetPointer(0)[3], connectivity->GetPointer(0)[4]);
+  polys->Modified();
+  out = RunFilter(f, mesh);
+  EXPECT_EQ(f->GetNumberOfReusedTopologies(), 0);
+  EXPECT_EQ(f->GetNumberOfReversedCells(), 1);
+  EXPECT_EQ(CellsOf(out->GetPolys()), CellsOf(Fresh(mesh)->GetPolys()));
+  EXPECT_EQ(AllNormals(out), AllNormals(Fresh(mesh)));
+}
+
+TEST(SurfaceNormals, ChangedParametersReuseTheTopologyAndAgreeWithAFreshFilter)
+{
+  vtkSmartPointer<vtkPolyData> mesh = SharpMesh();
+  vtkNew<vtkSurfaceNormals> f;
+  RunFilter(f, mesh);
+  const auto check = [&](const char* what)
+  {
+    vtkSmartPointer<vtkPolyData> out = RunFilter(f, mesh);
+    EXPECT_EQ(f->GetNumberOfReusedTopologies(), 1) << what;
+    vtkNew<vtkSurfaceNormals> fresh;
+    fresh->SetFeatureAngle(f->GetFeatureAngle());
+    fresh->SetAutoOrientNormals(f->GetAutoOrientNormals());
+    fresh->SetNonManifoldTraversal(f->GetNonManifoldTraversal());
+    fresh->SetFlipNormals(f->GetFlipNormals());
+    vtkSmartPointer<vtkPolyData> expected = RunFilter(fresh, mesh);
+    EXPECT_EQ(CellsOf(out->GetPolys()), CellsOf(expected->GetPolys())) << what;
+    EXPECT_EQ(AllNormals(out), AllNormals(expected)) << what;
+  };
+  f->SetFeatureAngle(100);
+  check("feature angle 100");
+  f->AutoOrientNormalsOn();
+  check("AutoOrientNormals");
+  f->NonManifoldTraversalOff();
+  check("NonManifoldTraversal off");
+  f->FlipNormalsOn();
+  check("FlipNormals");
 }
