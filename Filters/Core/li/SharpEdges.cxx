@@ -167,6 +167,8 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   // which leaves the point from the next cell when the two cells agree in
   // orientation; -1 when that edge does not join the cells (or they do not
   // agree: the union-find decides).
+  // Each edge is tested once, by the lower of its two half-edges, which
+  // writes both halves (every entry is written exactly once).
   Buffer<TopologyIndex> step(cells.connectivity.size());
   Buffer<std::uint8_t> joined(cells.connectivity.size()); // half-edge with a twin, smooth
   ParallelRanges(numberOfCells,
@@ -175,16 +177,25 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
     {
       for (std::size_t c = begin; c < end; ++c)
       {
-        for (std::int64_t k = cells.offsets[c]; k < cells.offsets[c + 1]; ++k)
+        for (std::int64_t h = cells.offsets[c]; h < cells.offsets[c + 1]; ++h)
         {
-          const std::int64_t arriving = topology.PreviousCorner(k);
-          const std::int64_t twin = topology.Twin(arriving);
+          const std::int64_t twin = topology.Twin(h);
+          if (twin >= 0 && twin < h)
+          {
+            continue; // written by the twin
+          }
           const bool smooth =
             twin >= 0 && smoothPair(static_cast<std::int64_t>(c), topology.CornerCell(twin));
-          joined[static_cast<std::size_t>(arriving)] = smooth;
-          step[static_cast<std::size_t>(k)] = smooth && topology.TwinAgrees(arriving)
-            ? static_cast<TopologyIndex>(twin)
-            : TopologyIndex(-1);
+          const bool walk = smooth && topology.TwinAgrees(h);
+          joined[static_cast<std::size_t>(h)] = smooth;
+          step[static_cast<std::size_t>(topology.NextCorner(h))] =
+            walk ? static_cast<TopologyIndex>(twin) : TopologyIndex(-1);
+          if (twin >= 0)
+          {
+            joined[static_cast<std::size_t>(twin)] = smooth;
+            step[static_cast<std::size_t>(topology.NextCorner(twin))] =
+              walk ? static_cast<TopologyIndex>(h) : TopologyIndex(-1);
+          }
         }
       }
     });
