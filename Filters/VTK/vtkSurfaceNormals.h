@@ -6,10 +6,11 @@
  *
  * vtkSurfaceNormals is a replacement for vtkPolyDataNormals built on the
  * VTK-free core (li::FaceNormals, li::PointNormals in li/SurfaceNormals.h;
- * li::OrientConsistently, li::AutoOrient, li::SplitSharpEdges in
- * li/MeshTopology.h). A point normal is the weighted sum of the normals of the
- * polygons around the point (WeightingMode), normalized. The result never
- * holds NaN and does not depend on the number of threads (bit-identical).
+ * the edge structure li::PolygonTopology in li/MeshTopology.h;
+ * li::IsConsistentlyOriented, li::OrientConsistently, li::AutoOrient in
+ * li/Orientation.h; li::SplitSharpEdges in li/SharpEdges.h). A point normal is the weighted sum of
+ * the normals of the polygons around the point (WeightingMode), normalized. The result never holds
+ * NaN and does not depend on the number of threads (bit-identical).
  *
  * Input: vtkPolyData, or any vtkCompositeDataSet of vtkPolyData (e.g.
  * vtkMultiBlockDataSet, vtkPartitionedDataSetCollection): each polydata block
@@ -63,7 +64,21 @@
  * Nothing is computed that the output does not need: no polygon normals or
  * topology unless cell normals, splitting or orientation ask for them, no
  * masks unless ReportInvalid, and with ComputePointNormals and
- * ComputeCellNormals both off the input passes through untouched.
+ * ComputeCellNormals both off the input passes through untouched. A mesh
+ * that is already consistently oriented reverses nothing and keeps the
+ * input's cell array (Consistency is then one parallel pass over the edges);
+ * a mesh without a sharp edge duplicates no point.
+ *
+ * The topology (the edge structure, and Consistency's result) depends on the
+ * cells alone. It is kept, per block, between executions while the block's
+ * polygon and strip cell arrays are the same objects with the same
+ * modification times and the number of points is unchanged: a deforming mesh
+ * (a time series with fixed connectivity) re-executes with only the point
+ * normals, polygon normals, splitting and AutoOrientNormals' volumes redone.
+ * NumberOfReusedTopologies tells how many blocks reused it. The kept topology
+ * costs about 30 bytes per polygon corner (a triangle mesh: about 90 bytes per
+ * triangle); Splitting, Consistency and AutoOrientNormals accept meshes of
+ * fewer than 2^30 corners and points (an error names the limit).
  *
  * Progress is reported between the stages (orientation, polygon normals,
  * splitting, point normals, output) and the filter checks for abort between
@@ -243,16 +258,18 @@ public:
 
   ///@{
   /**
-   * Threads of the normal kernels and of the region labelling of Splitting
-   * (std::thread). 0 uses
-   * vtkSMPTools::GetEstimatedNumberOfThreads(): 1 with VTK's default
-   * Sequential backend, the thread pool's size with STDThread or TBB, but at
-   * most one thread per 32768 polygons (small meshes run on one). The
-   * result is bit-identical for every value. Consistency and AutoOrientNormals
-   * are serial.
+   * Threads (std::thread) of every stage: the topology, the orientation
+   * check, polygon normals, splitting, point normals and the output. 0 uses
+   * vtkSMPTools::GetEstimatedNumberOfThreads() (1 with VTK's default
+   * Sequential backend, the thread pool's size with STDThread or TBB), but at
+   * most one thread per li::kItemsPerThread (32768) polygons, so small meshes
+   * run on one (li::ResolveThreads, li/Parallel.h: the one policy of the
+   * core). The result is bit-identical for every value. The traversal that
+   * reverses inconsistent polygons and AutoOrientNormals' volumes are serial.
+   * At most li::kMaxThreads (254).
    * Default: 0.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkSetClampMacro(NumberOfThreads, int, 0, 254);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 

@@ -216,8 +216,8 @@
         <Documentation>Add uint8 arrays InvalidNormals: 1 for points without a normal and degenerate cells. Default: off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty command="SetNumberOfThreads" default_values="0" name="NumberOfThreads" label="Number Of Threads" number_of_elements="1" panel_visibility="advanced">
-        <IntRangeDomain min="0" max="1024" name="range" />
-        <Documentation>Worker threads; 0 uses VTK's SMP thread count. Results are bit-identical for any value. Default: 0.</Documentation>
+        <IntRangeDomain min="0" max="254" name="range" />
+        <Documentation>Threads of every stage (topology, orientation, polygon and point normals, splitting, output); 0 uses VTK's SMP thread count, at most one thread per 32768 polygons. Results are bit-identical for any value. At most 254. Default: 0.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Local Illumination" />
