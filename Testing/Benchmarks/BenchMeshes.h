@@ -40,6 +40,20 @@
 namespace bench
 {
 
+/// CGAL's meshes (data/meshes of Debian's libcgal-demo) that the benchmark
+/// times and the tests check: real scans, sharp CAD edges (fandisk), holes,
+/// polygons (mpi, double-torus-example).
+constexpr const char* kCgalMeshes[] = { "fandisk",
+  "fandisk_large",
+  "armadillo",
+  "bunny00",
+  "refined_elephant",
+  "mech-holes-shark",
+  "holes",
+  "polygon_mesh",
+  "mpi",
+  "double-torus-example" };
+
 struct Mesh
 {
   std::string spec;   ///< how it was made, e.g. "ico:224"

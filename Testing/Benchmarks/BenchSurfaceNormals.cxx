@@ -1364,22 +1364,13 @@ void RunDefaults(DefaultsRunner& runner,
   const std::string& meshDir,
   const std::vector<std::string>& only)
 {
-  const char* const off[] = { "fandisk",
-    "fandisk_large",
-    "armadillo",
-    "bunny00",
-    "refined_elephant",
-    "mech-holes-shark",
-    "holes",
-    "polygon_mesh",
-    "mpi",
-    "double-torus-example" };
+
   // 2R(R-2) triangles: about 0.5M, 2M and 4M. 1416, not 1415: vtkSphereSource
   // duplicates the seam meridian at 1415 (an open sphere); each is checked.
   const int spheres[] = { 500, 1000, 1416 };
   auto wanted = [&](const std::string& name)
   { return only.empty() || std::find(only.begin(), only.end(), name) != only.end(); };
-  for (const char* name : off)
+  for (const char* name : bench::kCgalMeshes)
   {
     if (!wanted(name))
     {

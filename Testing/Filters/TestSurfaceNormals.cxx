@@ -1502,17 +1502,8 @@ TEST(SurfaceNormals, RealMeshesMatchTheReferenceForAnyThreadCount)
 {
   // CGAL's meshes (Debian's libcgal-demo, unpacked by Scripts/setup.sh): the
   // benchmark's real meshes, sharp CAD edges, holes, polygons.
-  const char* const names[] = { "fandisk",
-    "fandisk_large",
-    "armadillo",
-    "bunny00",
-    "refined_elephant",
-    "mech-holes-shark",
-    "holes",
-    "polygon_mesh",
-    "mpi",
-    "double-torus-example" };
-  for (const char* name : names)
+
+  for (const char* name : bench::kCgalMeshes)
   {
     const std::string file = std::string(LI_REAL_MESHES) + "/" + name + ".off";
     bench::Mesh mesh;
