@@ -16,6 +16,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(_WIN32)
@@ -75,6 +77,20 @@ struct HugePageAllocator
 #endif
   }
 
+  /// Default-initializes (no zeroing of trivial types): a resized Buffer's
+  /// new elements are left for their first write, which is then also their
+  /// first touch, in whichever thread writes them.
+  template<typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template<typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+
   template<typename U>
   bool operator==(const HugePageAllocator<U>&) const noexcept
   {
@@ -87,7 +103,8 @@ struct HugePageAllocator
   }
 };
 
-/// A std::vector on HugePageAllocator.
+/// A std::vector on HugePageAllocator. resize(n) leaves new trivial elements
+/// uninitialized (write every one); resize(n, value) and assign fill them.
 template<typename T>
 using Buffer = std::vector<T, HugePageAllocator<T>>;
 
