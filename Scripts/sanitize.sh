@@ -8,6 +8,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build-sanitize"}
+"$here/Scripts/cgal-meshes.sh" "$build/_deps/cgal-meshes"
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATION_SANITIZE=ON \
   -DLOCALILLUMINATION_BUILD_PLUGIN=OFF -DLOCALILLUMINATION_BUILD_BENCHMARKS=OFF \
   -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >"$build.configure.log" 2>&1 ||

@@ -28,17 +28,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-# Real meshes for the tests and the benchmark: CGAL's data/meshes/*.off from
-# Debian's libcgal-demo, unpacked into the build tree (not installed).
-meshes="$build/_deps/cgal-meshes"
-if [ ! -f "$meshes/refined_elephant.off" ]; then
-  echo "setup: unpacking CGAL's meshes (libcgal-demo) into $meshes"
-  mkdir -p "$meshes" "$build/_deps/libcgal-demo"
-  (cd "$build/_deps" && rm -f libcgal-demo_*.deb && apt-get download -q libcgal-demo >/dev/null)
-  dpkg -x "$build"/_deps/libcgal-demo_*.deb "$build/_deps/libcgal-demo"
-  tar xzf "$build/_deps/libcgal-demo/usr/share/doc/libcgal-dev/data.tar.gz" -C "$meshes" \
-    --strip-components=2 --wildcards 'data/meshes/*.off'
-fi
+# Real meshes for the tests and the benchmark, in the build tree.
+"$here/Scripts/cgal-meshes.sh" "$build/_deps/cgal-meshes"
 
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
