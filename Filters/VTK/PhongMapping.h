@@ -105,9 +105,10 @@ LOCALILLUMINATIONFILTERS_EXPORT glm::dvec3 GlobalAmbient(vtkRenderer* renderer);
  * A light's specular colour Ls (before Intensity): the value recorded under
  * SpecularColorKey() in the light's vtkInformation when there is one, else
  * vtkLight::SpecularColor. ParaView's Light proxy sets the diffuse colour with
- * vtkLight::SetColor, which overwrites SpecularColor too; the plugin's
- * Specular Color property records the user's choice in the key so that a
- * later diffuse change does not lose it.
+ * vtkLight::SetColor, which sets SpecularColor too (the highlights follow the
+ * light's colour, as in VTK); when the light's Separate Specular Color is on,
+ * the plugin records its Specular Color in the key so that a later diffuse
+ * change does not lose it.
  */
 LOCALILLUMINATIONFILTERS_EXPORT glm::dvec3 LightSpecularColor(vtkLight* light);
 

@@ -8,12 +8,25 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
         <Documentation>La. Default: black.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty command="SetSpecularColor" default_values="1 1 1" name="SpecularColor"
-        si_class="vtkSILightSpecularColorProperty"
+      <IntVectorProperty name="SeparateSpecularColor" label="Separate Specular Color"
+        si_class="vtkSILightSeparateSpecularColorProperty"
+        default_values="0" number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Off: the highlights take the light's colour (Diffuse Color), as in VTK and
+          ParaView's Surface. On: they take Specular Color, and a later Diffuse Color change keeps it.
+          Setting Specular Color to a new value turns it on. Default: off.</Documentation>
+      </IntVectorProperty>
+      <LightSpecularColorProperty default_values="1 1 1" name="SpecularColor"
+        si_class="vtkSILightSpecularColorProperty" panel_widget="color_selector"
         label="Specular Color" number_of_elements="3">
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
-        <Documentation>Ls. Default: white.</Documentation>
-      </DoubleVectorProperty>
+        <Documentation>Ls, used when Separate Specular Color is on (setting a new value turns that on).
+          Default: white.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SeparateSpecularColor" value="1" />
+        </Hints>
+      </LightSpecularColorProperty>
       <DoubleVectorProperty command="SetAttenuationValues" default_values="1 0 0" name="AttenuationValues"
         label="Attenuation" number_of_elements="3">
         <DoubleRangeDomain name="range" min="0 0 0" />

@@ -26,6 +26,7 @@ set_tests_properties(ParaView.PluginFilters.pvpython PROPERTIES
 li_add_pvbatch_test(PhongLobe TestPhongLobe.py)
 li_add_pvbatch_test(PluginFilters TestPluginFilters.py)
 li_add_pvbatch_test(PhongSurface TestPhongSurface.py)
+li_add_pvbatch_test(LightSpecularColor TestLightSpecularColor.py)
 
 # li_add_mpi_pvbatch_test(<name> <script> <ranks>...): mpiexec -np N pvbatch
 # <script> for each N, as ParaView.<name>.npN (label mpi). Skipped without mpiexec.

@@ -50,6 +50,7 @@ try:  # the GUI runs the script without __file__
     spot.ConeAngle = 7.0
     spot.SpotExponent = 2.0
     spot.DiffuseColor = [1.0, 0.9, 0.7]
+    spot.SeparateSpecularColor = 1  # white, the default Specular Color, instead of the light's colour
     spot.SpecularColor = [1.0, 1.0, 1.0]
     spot.AmbientColor = [0.15, 0.15, 0.2]
     spot.Attenuation = [1.0, 0.05, 0.0]

@@ -85,6 +85,7 @@ check(numpy.abs(numpy.array(fetch(viaView).PointData["RdotV_0"]) - numpy.array(o
 
 # --- Phong Shading (CPU): kd Ld cos45 + ks Ls (r.v)^alpha -------------------
 light.DiffuseColor = [1.0, 0.5, 0.25]
+light.SeparateSpecularColor = 1  # white, the default Specular Color, instead of the light's colour
 light.SpecularColor = [1.0, 1.0, 1.0]
 shading = PhongShadingCPU(Input=flat, Lights=[light])
 shading.EyePosition = [0.0, 0.0, 100.0]

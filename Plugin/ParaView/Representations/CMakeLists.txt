@@ -3,5 +3,7 @@
 vtk_module_add_module(LocalIllumination::Representations
   CLASSES
     vtkPhongSurfaceRepresentation
-    vtkSILightSpecularColorProperty)
+    vtkSILightSeparateSpecularColorProperty
+    vtkSILightSpecularColorProperty
+    vtkSMLightSpecularColorProperty)
 vtk_module_compile_options(LocalIllumination::Representations PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})
