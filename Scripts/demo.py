@@ -1,10 +1,11 @@
 # pvbatch Scripts/demo.py OUTPUT.png  (run by Scripts/demo.sh)
 #
-# The Stanford bunny through the plugin: Surface Normals, Reflection Vectors
-# (arrows for one light) and a Phong Surface lit by global ambient, a point
-# light with attenuation, a spot light and a distant light. Writes OUTPUT.png
-# and OUTPUT-compare.png (ParaView's default lighting of the same lights on
-# the left, the Phong Surface on the right).
+# The Stanford bunny (CGAL's bunny00, 75,408 triangles, Data/Meshes/bunny00.vtp)
+# through the plugin: Surface Normals, Reflection Vectors (arrows for one
+# light) and a Phong Surface lit by global ambient, a point light with
+# attenuation, a spot light and a distant light. Writes OUTPUT.png and
+# OUTPUT-compare.png (ParaView's default lighting of the same lights on the
+# left, the Phong Surface on the right, each panel labelled).
 import os
 import sys
 
@@ -19,7 +20,8 @@ LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
 paraview.simple._DisableFirstRenderCameraReset()  # keep the camera set below
 import localillumination  # noqa: E402  (the plugin's Python module)
 
-bunny = LegacyVTKReader(FileNames=[os.path.join(here, "..", "Data", "Meshes", "bunny.vtk")])
+# The mesh is y up, facing -x, about one unit across and centred on the origin.
+bunny = XMLPolyDataReader(FileName=[os.path.join(here, "..", "Data", "Meshes", "bunny00.vtp")])
 normals = SurfaceNormals(Input=bunny)  # Max weighting, splitting at 30 degrees
 normals.UpdatePipeline()
 
@@ -35,15 +37,15 @@ point = AddLight(view=view)
 point.Coords = "Scene"
 point.Type = "Positional"
 point.ConeAngle = 180.0  # >= 90: a point light
-point.Position = [-6.0, 6.0, 8.0]
+point.Position = [-0.6, 0.12, 0.8]
 point.DiffuseColor = [1.0, 0.85, 0.6]
 point.SpecularColor = [1.0, 1.0, 1.0]
-point.Attenuation = [0.3, 0.05, 0.003]
+point.Attenuation = [0.3, 0.5, 0.3]
 spot = AddLight(view=view)
 spot.Coords = "Scene"
 spot.Type = "Positional"
-spot.Position = [6.0, 8.0, 4.0]
-spot.FocalPoint = [0.0, 1.0, 0.0]
+spot.Position = [0.6, 0.32, 0.4]
+spot.FocalPoint = [0.0, -0.38, 0.0]
 spot.ConeAngle = 18.0
 spot.SpotExponent = 6.0
 spot.DiffuseColor = [0.45, 0.6, 1.0]
@@ -77,24 +79,39 @@ reflection.ComputeRdotV = 0
 arrows = Glyph(Input=reflection, GlyphType="Arrow")
 arrows.OrientationArray = ["POINTS", "Reflection_0"]
 arrows.ScaleArray = ["POINTS", "No scale array"]
-arrows.ScaleFactor = 0.6
+arrows.ScaleFactor = 0.06
 arrows.GlyphMode = "Every Nth Point"
-arrows.Stride = 23
+arrows.Stride = 401
 arrowDisplay = Show(arrows, view)
 arrowDisplay.ColorArrayName = ["POINTS", ""]
 arrowDisplay.DiffuseColor = [0.3, 0.8, 1.0]
 
-view.CameraPosition = [3.0, 3.5, 15.0]  # the direction; ResetCamera sets the distance
-view.CameraFocalPoint = [0.0, 1.5, 0.0]
+view.CameraPosition = [0.3, 0.2, 1.5]  # the direction; ResetCamera sets the distance
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
 view.CameraViewUp = [0.0, 1.0, 0.0]
 view.CameraViewAngle = 30.0
 view.ResetCamera(False)
-GetActiveCamera().Dolly(1.3)
+GetActiveCamera().Dolly(1.2)
 localillumination.UseViewLighting(reflection, view)  # the view's camera as the eye
 reflection.Lights = [spot]  # arrows for the spot light only
 
 
-def save(path):
+# Each panel names its lighting in the screenshot.
+label = Text(Text="")
+labelDisplay = Show(label, view)
+labelDisplay.WindowLocation = "Upper Center"
+labelDisplay.FontSize = 26
+labelDisplay.Color = [0.92, 0.92, 0.92]
+caption = Text(Text="")
+captionDisplay = Show(caption, view)
+captionDisplay.WindowLocation = "Lower Center"
+captionDisplay.FontSize = 17
+captionDisplay.Color = [0.7, 0.7, 0.7]
+
+
+def save(path, text, note):
+    label.Text = text
+    caption.Text = note
     Render(view)
     SaveScreenshot(path, view, ImageResolution=view.ViewSize)
 
@@ -103,12 +120,14 @@ def save(path):
 # ambient colours, no global ambient), then the Phong Surface.
 stock = output[:-4] + "-stock.png"
 surface.Representation = "Surface"
-save(stock)
+save(stock, "ParaView Surface (VTK lighting)",
+     "one colour per light, no ambient-only light, no global ambient")
 surface.Representation = "Phong Surface"
 surface.UseGlobalAmbient = 1
 surface.GlobalAmbient = [0.08, 0.08, 0.08]
 surface.PhongShininess = 60.0
-save(output)
+save(output, "Phong Surface (this plugin)",
+     "ambient, diffuse and specular colour per light, ambient-only light, global ambient")
 
 append = vtkImageAppend()
 for path in (stock, output):

@@ -44,7 +44,7 @@ function(li_add_mpi_pvbatch_test name script)
       FIXTURES_REQUIRED Xvfb
       LABELS "paraview;mpi"
       PROCESSORS ${ranks}
-      TIMEOUT 120)
+      TIMEOUT 300)
   endforeach()
 endfunction()
 

@@ -1,7 +1,8 @@
 # mpiexec -np N pvbatch TestMPISurfaceNormals.py: Surface Normals on a mesh
 # that ParaView distributes (RedistributeDataSet -> Ghost Cells Generator ->
 # Extract Surface -> Surface Normals) equal, at every non-ghost point, the
-# serial result within 1e-5 degrees, on a 96x96 sphere and the Stanford bunny;
+# serial result within 1e-5 degrees, on a 96x96 sphere and the Stanford bunny
+# (CGAL's bunny00, Data/Meshes/bunny00.vtp);
 # Reflection Vectors, Phong Shading (CPU) and Implicit Normals equal their
 # serial results at every point.
 # ParaView's own Generate Surface Normals on the same pipelines is printed
@@ -25,8 +26,7 @@ from paraview.simple import *  # noqa: E402,F401,F403
 from paraview import servermanager  # noqa: E402
 from vtkmodules.numpy_interface import dataset_adapter as dsa  # noqa: E402
 from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
-from vtkmodules.vtkIOLegacy import vtkPolyDataReader  # noqa: E402
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter  # noqa: E402
 
 LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
 RANKS = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -79,10 +79,10 @@ sphere = vtkSphereSource()
 sphere.SetThetaResolution(96)
 sphere.SetPhiResolution(96)
 sphere.Update()
-bunny = vtkPolyDataReader()
-bunny.SetFileName(os.path.join(SOURCE_DIR, "Data", "Meshes", "bunny.vtk"))
+bunny = vtkXMLPolyDataReader()
+bunny.SetFileName(os.path.join(SOURCE_DIR, "Data", "Meshes", "bunny00.vtp"))
 bunny.Update()
-check(bunny.GetOutput().GetNumberOfPoints() == 1839, "the bunny has 1839 points")
+check(bunny.GetOutput().GetNumberOfPoints() == 37706, "the bunny has 37706 points")
 
 for name, mesh in (("sphere96x96", sphere.GetOutput()), ("bunny", bunny.GetOutput())):
     reader = XMLPolyDataReader(FileName=[write_single_piece(mesh, name)])
