@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -80,15 +81,23 @@ Mesh Cube()
   return m;
 }
 
-/// Unit normals of each cell by Newell's method (zero for a degenerate cell).
+/// Unit normals of each cell by Newell's method (zero for a degenerate cell,
+/// and for a cell with a point id out of range).
 std::vector<glm::dvec3> Normals(const Mesh& m, const Ids& connectivity)
 {
   std::vector<glm::dvec3> normals;
+  const auto valid = [&m](std::int64_t id)
+  { return id >= 0 && static_cast<std::size_t>(id) < m.points.size(); };
   for (std::size_t c = 0; c < m.Size(); ++c)
   {
     glm::dvec3 n(0.0);
     const std::int64_t b = m.offsets[c];
     const std::int64_t e = m.offsets[c + 1];
+    if (!std::all_of(connectivity.begin() + b, connectivity.begin() + e, valid))
+    {
+      normals.emplace_back(0.0);
+      continue;
+    }
     for (std::int64_t k = b; k < e; ++k)
     {
       const glm::dvec3& p = m.points[connectivity[k]];
