@@ -16,6 +16,10 @@ constexpr std::uint64_t kLow32 = 0xffffffffull;
 /// Sorts a bucket of spokes (a handful, unless the point is a hub).
 void SortBucket(std::uint64_t* begin, std::uint64_t* end)
 {
+  if (end - begin < 2)
+  {
+    return; // also an empty bucket of an empty mesh (null pointers)
+  }
   if (end - begin > 32)
   {
     std::sort(begin, end);
