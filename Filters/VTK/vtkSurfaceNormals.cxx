@@ -450,21 +450,19 @@ private:
     {
       // The traversal depends on the cells alone: kept in the cache.
       const int traversal = this->S.nonManifoldTraversal ? 1 : 0;
-      if (c.traversal != traversal)
+      const bool stale = c.traversal != traversal;
+      if (stale)
       {
         c.traversal = traversal;
         c.reversed.assign(numPolys, 0);
         c.component.clear();
         c.orientation = {};
-        if (this->S.autoOrient ||
-          !li::IsConsistentlyOriented(c.topology, this->S.nonManifoldTraversal))
-        {
-          c.component.resize(numPolys);
-          c.orientation = li::OrientConsistently(
-            c.topology, this->S.nonManifoldTraversal, c.reversed, c.component);
-        }
       }
-      else if (this->S.autoOrient && c.component.size() != numPolys)
+      // The traversal runs when AutoOrient needs its pieces, or when the
+      // cells need reversing; an oriented mesh is told by one parallel pass.
+      const bool needPieces = this->S.autoOrient && c.component.size() != numPolys;
+      if (needPieces ||
+        (stale && !li::IsConsistentlyOriented(c.topology, this->S.nonManifoldTraversal)))
       {
         c.component.resize(numPolys);
         c.orientation =

@@ -80,7 +80,7 @@ public:
       }
     }
     // Regions numbered in order of their lowest cell; degenerate cells -1.
-    this->Label_.assign(count, -1);
+    this->RootRegion.assign(count, -1);
     this->Region.resize(count);
     int regions = 0;
     for (std::size_t i = 0; i < count; ++i)
@@ -91,11 +91,11 @@ public:
         continue;
       }
       const int root = this->Find(static_cast<int>(i));
-      if (this->Label_[static_cast<std::size_t>(root)] < 0)
+      if (this->RootRegion[static_cast<std::size_t>(root)] < 0)
       {
-        this->Label_[static_cast<std::size_t>(root)] = regions++;
+        this->RootRegion[static_cast<std::size_t>(root)] = regions++;
       }
-      this->Region[i] = this->Label_[static_cast<std::size_t>(root)];
+      this->Region[i] = this->RootRegion[static_cast<std::size_t>(root)];
     }
     return regions;
   }
@@ -125,7 +125,7 @@ private:
   }
 
   std::vector<int> Parent;
-  std::vector<int> Label_;
+  std::vector<int> RootRegion; ///< region of each root, -1 before it is numbered
 };
 } // namespace
 
