@@ -181,8 +181,25 @@ void GatherPointData(vtkPointData* in,
 {
   const auto n = static_cast<vtkIdType>(originalPoint.size());
   out->CopyAllocate(in, n);
+  // The id lists of the generic copies, made once when one needs them.
   vtkSmartPointer<vtkIdList> from;
   vtkSmartPointer<vtkIdList> to;
+  const auto idLists = [&]
+  {
+    if (from)
+    {
+      return;
+    }
+    from = vtkSmartPointer<vtkIdList>::New();
+    to = vtkSmartPointer<vtkIdList>::New();
+    from->SetNumberOfIds(n);
+    to->SetNumberOfIds(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      from->SetId(i, static_cast<vtkIdType>(originalPoint[static_cast<std::size_t>(i)]));
+      to->SetId(i, i);
+    }
+  };
   for (int a = 0; a < out->GetNumberOfArrays(); ++a)
   {
     vtkAbstractArray* target = out->GetAbstractArray(a);
@@ -193,16 +210,8 @@ void GatherPointData(vtkPointData* in,
       // An unnamed array cannot be matched: the generic copy for everything.
       out->Initialize();
       out->CopyAllocate(in, n);
-      vtkNew<vtkIdList> f;
-      vtkNew<vtkIdList> t;
-      f->SetNumberOfIds(n);
-      t->SetNumberOfIds(n);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        f->SetId(i, static_cast<vtkIdType>(originalPoint[static_cast<std::size_t>(i)]));
-        t->SetId(i, i);
-      }
-      out->CopyData(in, f, t);
+      idLists();
+      out->CopyData(in, from, to);
       return;
     }
     target->SetNumberOfTuples(n);
@@ -229,18 +238,7 @@ void GatherPointData(vtkPointData* in,
         });
       continue;
     }
-    if (!from)
-    {
-      from = vtkSmartPointer<vtkIdList>::New();
-      to = vtkSmartPointer<vtkIdList>::New();
-      from->SetNumberOfIds(n);
-      to->SetNumberOfIds(n);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        from->SetId(i, static_cast<vtkIdType>(originalPoint[static_cast<std::size_t>(i)]));
-        to->SetId(i, i);
-      }
-    }
+    idLists();
     target->SetNumberOfTuples(0);
     target->InsertTuples(to, from, source);
   }
