@@ -76,6 +76,18 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LocalIllumination"
   VERSION "${PROJECT_VERSION}")
 
+# Python: every module above wrapped with vtk_module_wrap_python into the
+# package localillumination (Wrapping/Python; a module added to the scan is
+# wrapped with it), when the VTK found has Python wrapping.
+if(VTK_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
+  option(LOCALILLUMINATION_WRAP_PYTHON "Wrap the modules for Python (package localillumination)" ON)
+else()
+  set(LOCALILLUMINATION_WRAP_PYTHON OFF)
+endif()
+if(LOCALILLUMINATION_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif()
+
 # find_package(LocalIllumination) after install.
 include(CMakePackageConfigHelpers)
 if(LOCALILLUMINATION_BUILD_PLUGIN)
@@ -83,6 +95,10 @@ if(LOCALILLUMINATION_BUILD_PLUGIN)
     "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/LocalIllumination")
 endif()
 string(REPLACE ";" " " LOCALILLUMINATION_VTK_COMPONENTS "CommonCore;CommonDataModel;CommonExecutionModel;RenderingCore;RenderingOpenGL2")
+set(LOCALILLUMINATION_CONFIG_PYTHONPATH "")
+if(LOCALILLUMINATION_WRAP_PYTHON)
+  set(LOCALILLUMINATION_CONFIG_PYTHONPATH "\${PACKAGE_PREFIX_DIR}/${LOCALILLUMINATION_PYTHON_DESTINATION}")
+endif()
 configure_package_config_file(CMake/LocalIlluminationConfig.cmake.in
   "${PROJECT_BINARY_DIR}/LocalIlluminationConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")

@@ -2,6 +2,18 @@
 # The modules are built once at the top level (Filters and Rendering for plain
 # VTK users too, Representations with ParaView) and wrapped for ParaView's
 # client-server layer here.
+#
+# With the Python wrapping (Wrapping/Python), the plugin imports the package
+# localillumination when it loads in a process with Python, so that the
+# proxies' client-side objects have their own classes in Python
+# (LocalIlluminationPythonImport.h).
+set(_li_plugin_python)
+if(LOCALILLUMINATION_WRAP_PYTHON)
+  set(_li_plugin_python
+    SOURCES LocalIlluminationPythonImport.cxx LocalIlluminationPythonImport.h
+    INITIALIZERS LocalIlluminationImportPython
+    EXTRA_INCLUDES LocalIlluminationPythonImport.h)
+endif()
 paraview_add_plugin(LocalIllumination
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
@@ -14,4 +26,16 @@ paraview_add_plugin(LocalIllumination
   PYTHON_MODULES localillumination.py
   # ParaView's help pages of every proxy and property, from the XML's
   # <Documentation> (needs Qt5 Help, from Scripts/setup.sh).
-  XML_DOCUMENTATION ON)
+  XML_DOCUMENTATION ON
+  ${_li_plugin_python})
+if(LOCALILLUMINATION_WRAP_PYTHON)
+  # site-packages relative to the plugin's directory: the same in the build
+  # tree and under an install prefix.
+  file(RELATIVE_PATH _li_python_relative "/${LOCALILLUMINATION_PLUGIN_SUBDIR}"
+    "/${LOCALILLUMINATION_PYTHON_DESTINATION}")
+  target_compile_definitions(LocalIllumination PRIVATE
+    "LOCALILLUMINATION_PYTHON_RELATIVE_DIR=\"${_li_python_relative}\"")
+  target_link_libraries(LocalIllumination PRIVATE VTK::PythonInterpreter)
+  set_source_files_properties(LocalIlluminationPythonImport.cxx PROPERTIES
+    COMPILE_OPTIONS "${LOCALILLUMINATION_WARNING_FLAGS}")
+endif()
