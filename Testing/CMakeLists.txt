@@ -46,11 +46,20 @@ if(LOCALILLUMINATION_BUILD_TESTING AND CLANG_FORMAT_EXECUTABLE)
   set_tests_properties(Format.ClangFormat PROPERTIES LABELS format)
 endif()
 
-# find_package(LocalIllumination) from an installed tree, as a VTK C++ user.
+# find_package(LocalIllumination) from an installed tree, as a VTK C++ user;
+# with the Python wrapping and the plugin, the installed package from pvpython
+# too (with PYTHONPATH, and after LoadPlugin of the installed plugin without it).
 if(LOCALILLUMINATION_BUILD_TESTING)
+  set(_li_consumer_python)
+  if(LOCALILLUMINATION_WRAP_PYTHON AND LOCALILLUMINATION_BUILD_PLUGIN)
+    find_program(LOCALILLUMINATION_PVPYTHON NAMES pvpython REQUIRED)
+    set(_li_consumer_python -DPVPYTHON=${LOCALILLUMINATION_PVPYTHON}
+      -DPYTHON_DESTINATION=${LOCALILLUMINATION_PYTHON_DESTINATION}
+      -DPLUGIN=${LOCALILLUMINATION_PLUGIN_SUBDIR}/LocalIllumination.so)
+  endif()
   add_test(NAME Consumer.FindPackage
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/Consumer
       -DWORK=${PROJECT_BINARY_DIR}/Testing/Consumer -DDISPLAY_FILE=${PROJECT_BINARY_DIR}/Testing/Xvfb/display
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake)
+      ${_li_consumer_python} -P ${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake)
   set_tests_properties(Consumer.FindPackage PROPERTIES LABELS consumer TIMEOUT 600 FIXTURES_REQUIRED Xvfb)
 endif()
