@@ -99,6 +99,12 @@ set(LOCALILLUMINATION_CONFIG_PYTHONPATH "")
 if(LOCALILLUMINATION_WRAP_PYTHON)
   set(LOCALILLUMINATION_CONFIG_PYTHONPATH "\${PACKAGE_PREFIX_DIR}/${LOCALILLUMINATION_PYTHON_DESTINATION}")
 endif()
+if(LOCALILLUMINATION_WRAP_PYTHON AND LOCALILLUMINATION_BUILD_PLUGIN)
+  # site-packages relative to the plugin's directory, the same in the build
+  # tree and under an install prefix: where the plugin finds the package.
+  file(RELATIVE_PATH LOCALILLUMINATION_PYTHON_FROM_PLUGIN "/${LOCALILLUMINATION_PLUGIN_SUBDIR}"
+    "/${LOCALILLUMINATION_PYTHON_DESTINATION}")
+endif()
 configure_package_config_file(CMake/LocalIlluminationConfig.cmake.in
   "${PROJECT_BINARY_DIR}/LocalIlluminationConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")

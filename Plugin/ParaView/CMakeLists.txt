@@ -29,12 +29,8 @@ paraview_add_plugin(LocalIllumination
   XML_DOCUMENTATION ON
   ${_li_plugin_python})
 if(LOCALILLUMINATION_WRAP_PYTHON)
-  # site-packages relative to the plugin's directory: the same in the build
-  # tree and under an install prefix.
-  file(RELATIVE_PATH _li_python_relative "/${LOCALILLUMINATION_PLUGIN_SUBDIR}"
-    "/${LOCALILLUMINATION_PYTHON_DESTINATION}")
   target_compile_definitions(LocalIllumination PRIVATE
-    "LOCALILLUMINATION_PYTHON_RELATIVE_DIR=\"${_li_python_relative}\"")
+    "LOCALILLUMINATION_PYTHON_RELATIVE_DIR=\"${LOCALILLUMINATION_PYTHON_FROM_PLUGIN}\"")
   target_link_libraries(LocalIllumination PRIVATE VTK::PythonInterpreter)
   set_source_files_properties(LocalIlluminationPythonImport.cxx PROPERTIES
     COMPILE_OPTIONS "${LOCALILLUMINATION_WARNING_FLAGS}")

@@ -72,7 +72,8 @@ endif()
 
 # The Python wrapping (Wrapping/Python): the classes from pvpython and pvbatch
 # after LoadPlugin (no PYTHONPATH: the plugin puts the package on sys.path),
-# and a plain VTK pipeline in pvpython against the same scene rendered by C++.
+# a plain VTK pipeline in pvpython against the same scene rendered by C++, and
+# what a plugin that cannot import the package gives (PythonImportOrder).
 if(LOCALILLUMINATION_WRAP_PYTHON)
   add_executable(PythonSceneReference PythonSceneReference.cxx)
   target_link_libraries(PythonSceneReference PRIVATE LocalIllumination::Filters LocalIllumination::Rendering
@@ -81,12 +82,12 @@ if(LOCALILLUMINATION_WRAP_PYTHON)
   localillumination_warnings(PythonSceneReference)
 
   li_add_pvbatch_test(PythonClasses TestPythonClasses.py)
-  foreach(_li_script IN ITEMS PythonClasses PythonPipeline)
+  foreach(_li_script IN ITEMS PythonClasses PythonPipeline PythonImportOrder)
     add_test(NAME ParaView.${_li_script}.pvpython
       COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_PVPYTHON} --force-offscreen-rendering
         "${CMAKE_CURRENT_SOURCE_DIR}/Test${_li_script}.py")
     set_tests_properties(ParaView.${_li_script}.pvpython PROPERTIES
-      ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images;LOCALILLUMINATION_PYTHON_SCENE_REFERENCE=$<TARGET_FILE:PythonSceneReference>"
+      ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images;LOCALILLUMINATION_PYTHON_SCENE_REFERENCE=$<TARGET_FILE:PythonSceneReference>;LOCALILLUMINATION_PYTHON_RELATIVE_DIR=${LOCALILLUMINATION_PYTHON_FROM_PLUGIN}"
       FIXTURES_REQUIRED Xvfb LABELS "paraview;python" TIMEOUT 300)
   endforeach()
 endif()
