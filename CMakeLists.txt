@@ -79,7 +79,10 @@ vtk_module_build(
 # Python: every module above wrapped with vtk_module_wrap_python into the
 # package localillumination (Wrapping/Python; a module added to the scan is
 # wrapped with it), when the VTK found has Python wrapping.
-if(VTK_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
+if(VTK_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore AND NOT TARGET Python3::Module)
+  find_package(Python3 COMPONENTS Interpreter Development.Module) # VTK::Python needs it (found above with ParaView)
+endif()
+if(VTK_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore AND TARGET Python3::Module)
   option(LOCALILLUMINATION_WRAP_PYTHON "Wrap the modules for Python (package localillumination)" ON)
 else()
   set(LOCALILLUMINATION_WRAP_PYTHON OFF)
