@@ -4,6 +4,7 @@ project(LocalIllumination VERSION 0.1 LANGUAGES C CXX)
 # The local illumination model as a VTK module set and a ParaView 5.11 plugin:
 #   Filters/Core       LocalIllumination::Core     the math, VTK-free (C++17 + GLM)
 #   Filters/VTK        LocalIllumination::Filters  VTK filters, thin adapters over the core
+#   Filters/IO         LocalIllumination::IO       the OpenImageIO image reader
 #   Plugin/            LocalIllumination::Rendering and the ParaView plugin
 #   Testing/           unit, render, ParaView and benchmark suites
 #   Data/              meshes and baseline images
@@ -58,8 +59,9 @@ add_subdirectory(Filters/Core)
 # representation module of the plugin.
 set(_li_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/VTK/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/IO/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
-set(_li_requested_modules LocalIllumination::Filters LocalIllumination::Rendering)
+set(_li_requested_modules LocalIllumination::Filters LocalIllumination::IO LocalIllumination::Rendering)
 if(LOCALILLUMINATION_BUILD_PLUGIN)
   list(APPEND _li_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/Representations/vtk.module")
   list(APPEND _li_requested_modules LocalIllumination::Representations)
@@ -82,7 +84,7 @@ if(LOCALILLUMINATION_BUILD_PLUGIN)
   set(LOCALILLUMINATION_PLUGIN_SUBDIR
     "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/LocalIllumination")
 endif()
-string(REPLACE ";" " " LOCALILLUMINATION_VTK_COMPONENTS "CommonCore;CommonDataModel;CommonExecutionModel;RenderingCore;RenderingOpenGL2")
+string(REPLACE ";" " " LOCALILLUMINATION_VTK_COMPONENTS "CommonCore;CommonDataModel;CommonExecutionModel;IOImage;RenderingCore;RenderingOpenGL2")
 configure_package_config_file(CMake/LocalIlluminationConfig.cmake.in
   "${PROJECT_BINARY_DIR}/LocalIlluminationConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LocalIllumination")

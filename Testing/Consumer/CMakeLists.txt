@@ -5,7 +5,7 @@ project(LocalIlluminationConsumer LANGUAGES C CXX)
 find_package(LocalIllumination 0.1 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS FiltersSources RenderingOpenGL2)
 add_executable(consumer consumer.cxx)
-target_link_libraries(consumer PRIVATE LocalIllumination::Filters LocalIllumination::Rendering VTK::FiltersSources
+target_link_libraries(consumer PRIVATE LocalIllumination::Filters LocalIllumination::IO LocalIllumination::Rendering VTK::FiltersSources
   VTK::RenderingOpenGL2)
-vtk_module_autoinit(TARGETS consumer MODULES LocalIllumination::Filters LocalIllumination::Rendering
+vtk_module_autoinit(TARGETS consumer MODULES LocalIllumination::Filters LocalIllumination::IO LocalIllumination::Rendering
   VTK::FiltersSources VTK::RenderingOpenGL2)

@@ -1,9 +1,11 @@
 // The README's example: exact sphere normals from the implicit function,
-// rendered offscreen by the Phong mapper with a spot light.
+// rendered offscreen by the Phong mapper with a spot light; and the
+// OpenImageIO reader of LocalIllumination::IO.
 #include <vtkActor.h>
 #include <vtkImplicitNormals.h>
 #include <vtkLight.h>
 #include <vtkNew.h>
+#include <vtkOpenImageIOReader.h>
 #include <vtkPhongMapper.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
@@ -13,6 +15,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <string>
 
 int main()
 {
@@ -47,5 +50,12 @@ int main()
     std::abs(n[0] - p[0] / r) + std::abs(n[1] - p[1] / r) + std::abs(n[2] - p[2] / r);
   std::cout << "point 7 normal error " << error << ", shader rebuilds "
             << mapper->GetShaderRebuildCount() << "\n";
-  return error < 1e-6 && mapper->GetShaderRebuildCount() == 1 ? 0 : 1;
+
+  // LocalIllumination::IO links OpenImageIO privately: no OIIO files here.
+  vtkNew<vtkOpenImageIOReader> reader;
+  const std::string extensions = reader->GetFileExtensions();
+  const bool io =
+    extensions.find(".exr") != std::string::npos && !reader->CanReadFile("missing.exr");
+  std::cout << "OpenImageIO reader extensions: " << extensions << "\n";
+  return error < 1e-6 && mapper->GetShaderRebuildCount() == 1 && io ? 0 : 1;
 }
