@@ -3,7 +3,10 @@
 # light added through the Light Inspector's proxy (the view's AdditionalLights,
 # as AddLight and the inspector's "Add Light" do), saves a screenshot and
 # compares it with Data/Baselines/ParaView_GuiSmoke.png; a 5% tint and flipped
-# normals fail that comparison. The GUI ignores an exception that escapes a
+# normals fail that comparison; then Data/Environments/city.exr becomes the
+# view's environment through the plugin's route (localillumination.
+# UseEnvironment, an OpenImageIOTexture) and its skybox is checked against
+# the EXR's texels. The GUI ignores an exception that escapes a
 # --script (and exits 0), so everything but the first lines runs under one
 # guard. The test passes only when the last line printed is "all checks
 # passed" (CTest's PASS_REGULAR_EXPRESSION); a failed check or an exception
@@ -71,6 +74,28 @@ try:  # the GUI runs the script without __file__
 
     li_testing.compare_with_baseline(li_testing.screenshot(view, "ParaView_GuiSmoke.actual"), "ParaView_GuiSmoke")
     li_testing.check_wrong_renders_fail("ParaView_GuiSmoke", view, normals, display)
+
+    # The plugin's environment route in the GUI: city.exr (OpenImageIO) as the
+    # view's skybox and environment, through localillumination.UseEnvironment;
+    # the sphere hidden, the skybox checked against the EXR's texels
+    # (li_environment.check_skybox), the texture offered by the GUI's texture
+    # lists (registered with the session's textures).
+    import li_environment  # noqa: E402
+    import localillumination  # noqa: E402
+    from paraview import servermanager  # noqa: E402
+
+    city_path = os.path.join(li_testing.SOURCE_DIR, "Data", "Environments", "city.exr")
+    city = OpenDataFile(city_path)
+    check(city is not None and city.GetXMLName() == "OpenImageIOReader", "the GUI opens city.exr with the OpenImageIO reader")
+    texels = li_environment.image_array(servermanager.Fetch(city))
+    environment = localillumination.UseEnvironment(city_path, view)
+    check(servermanager.ProxyManager().GetProxyName("textures", environment) != "",
+          "the environment texture is registered with the session's textures")
+    Hide(normals, view)
+    li_environment.look(view, [1.0, 0.0, 0.0])
+    li_environment.check_skybox(view, texels, "ParaView_GuiSmoke.environment", view.Background)
+    check(view.GetClientSideObject().GetRenderer().GetEnvironmentTexture() == environment.GetClientSideObject(),
+          "the renderer's environment texture is the EXR's")
 except BaseException as error:  # SystemExit and KeyboardInterrupt too: nothing may end the script early
     traceback.print_exc()
     print("FAIL: %s: %s" % (type(error).__name__, error))
