@@ -63,8 +63,9 @@ set(_li_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Rendering/vtk.module")
 set(_li_requested_modules LocalIllumination::Filters LocalIllumination::IO LocalIllumination::Rendering)
 if(LOCALILLUMINATION_BUILD_PLUGIN)
-  list(APPEND _li_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/Representations/vtk.module")
-  list(APPEND _li_requested_modules LocalIllumination::Representations)
+  list(APPEND _li_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/Representations/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/ParaView/IO/vtk.module")
+  list(APPEND _li_requested_modules LocalIllumination::Representations LocalIllumination::ParaViewIO)
 endif()
 vtk_module_scan(
   MODULE_FILES ${_li_module_files}

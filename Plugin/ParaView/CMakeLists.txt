@@ -6,7 +6,8 @@ paraview_add_plugin(LocalIllumination
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  MODULES LocalIllumination::Filters LocalIllumination::IO LocalIllumination::Rendering LocalIllumination::Representations
+  MODULES LocalIllumination::Filters LocalIllumination::IO LocalIllumination::ParaViewIO LocalIllumination::Rendering
+    LocalIllumination::Representations
   SERVER_MANAGER_XML
     LocalIlluminationFilters.xml
     LocalIlluminationIO.xml

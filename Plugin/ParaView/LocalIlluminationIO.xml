@@ -4,8 +4,9 @@
      own ImageTexture reads through vtkNetworkImageSource, whose reader list
      is fixed (bmp, jpg, png, ppm, tif, hdr); OpenImageIOTexture is the same
      arrangement (a vtkTexture whose input is a "Source" subproxy, bound by
-     ParaView's vtkSIImageTextureProxy) with vtkOpenImageIOReader as the
-     source. -->
+     ParaView's vtkSIImageTextureProxy) with the OpenImageIO reader in the
+     source, vtkOpenImageIONetworkSource (vtkNetworkImageSource's reading on
+     the client and sending to the render server). -->
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
     <!-- ================================================================ -->
@@ -46,13 +47,14 @@
   </ProxyGroup>
 
   <ProxyGroup name="localillumination_texture_sources">
-    <!-- The image of an OpenImageIOTexture: read on the client and the render
-         server (where the texture is drawn), as ImageTexture's
-         NetworkImageSource is used; not a pipeline source. -->
-    <SourceProxy class="vtkOpenImageIOReader" name="OpenImageIOTextureSource" processes="client|renderserver">
+    <!-- The image of an OpenImageIOTexture, as ImageTexture's
+         NetworkImageSource: read on the client, sent to the render server
+         (UpdateImage, after each push); not a pipeline source. -->
+    <SourceProxy class="vtkOpenImageIONetworkSource" name="OpenImageIOTextureSource"
+                 post_push="UpdateImage" processes="client|renderserver">
       <StringVectorProperty command="SetFileName" name="FileName" number_of_elements="1">
         <FileListDomain name="files" />
-        <Documentation>The image file of the texture.</Documentation>
+        <Documentation>The image file of the texture, read where the client runs.</Documentation>
       </StringVectorProperty>
     </SourceProxy>
   </ProxyGroup>

@@ -38,9 +38,9 @@ def CreateEnvironmentTexture(filename):
     the GUI's "Load ..." registers ParaView's own, so the GUI's texture lists
     (the view's Background Texture, a display's Texture) offer it. Raises ValueError
     when filename is not a file; an unreadable file is an error of the
-    reader when the texture is first drawn. The file is read where the
-    texture is drawn (the client, and a separate render server's ranks,
-    which need the same path)."""
+    reader when the texture is first drawn. The file is read on the client
+    and the image sent to a separate render server, as ParaView's own
+    textures are."""
     import os
     from paraview import servermanager
 

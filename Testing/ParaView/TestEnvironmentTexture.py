@@ -145,6 +145,9 @@ if environment is not None:
           and data.GetPointData().GetScalars().GetDataTypeAsString() == "float",
           "the environment texture's image is the EXR's 1024 x 512 floats")
     check(not environment.GetUseSRGBColorSpace(), "a float environment is declared linear (not sRGB)")
+    source = environment.GetInputAlgorithm()
+    check(source is not None and source.GetClassName() == "vtkOpenImageIONetworkSource",
+          "the texture's image comes from vtkOpenImageIONetworkSource (got %s)" % (source and source.GetClassName()))
 
 # Background back to a single colour: the renderer's environment is no longer the texture.
 view.BackgroundColorMode = "Single Color"
