@@ -1,6 +1,7 @@
 # LocalIllumination::Core: the local illumination model in plain C++17 + GLM.
 # No VTK header may be included here (Testing/Core checks it).
 add_library(LocalIlluminationCore
+  li/Environment.cxx
   li/MeshTopology.cxx
   li/Orientation.cxx
   li/PhongShading.cxx

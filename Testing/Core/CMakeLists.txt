@@ -7,6 +7,7 @@ li_add_gtest(TestCore
     TestReflectionVectors.cxx
     TestPhongTerms.cxx
     TestPhongShading.cxx
+    TestEnvironment.cxx
     TestSurfaceNormals.cxx
     TestMeshTopology.cxx
     Reference/ReferenceTopology.cxx

@@ -33,14 +33,24 @@
  * pixels into them: 8-bit images are sRGB-encoded and decoded with the sRGB
  * transfer function (as an sRGB texture is decoded by OpenGL), float images
  * are linear; 1 or 2 channels: grey (channel 0) replicated; 4 channels: alpha
- * ignored; NaN and Inf texels become 0 and are counted; an image larger than
- * a size limit is halved (2x2 box average) until it fits.
+ * ignored; NaN and Inf texels become 0 (all three channels) and are counted;
+ * an image larger than a size limit is halved (2x2 box average) until it
+ * fits: each halving makes a size s into ceil(s/2), and at an odd size the
+ * last column (row) averages the one column (row) that is left, so a box of
+ * 2x1, 1x2 or 1x1 texels. Both sizes are halved together (a size of 1 stays
+ * 1), so a cube map's faces stay square. An equirectangular image may have
+ * any size (2:1 is typical, a 1x1 image is a constant environment); a cube
+ * map must have 6 square faces of one size; anything else (no texels, 0 or
+ * more than 4 channels, another number of faces, a missing face) is refused
+ * with an error naming the problem, and the image is left empty.
  */
 #ifndef LI_ENVIRONMENT_H
 #define LI_ENVIRONMENT_H
 
 #include "li/Memory.h"
 #include "li/Types.h"
+
+#include <glm/vec2.hpp>
 
 #include <cstdint>
 #include <string>
@@ -63,8 +73,16 @@ struct EnvironmentFrame
   Vec3<T> right{ T(1), T(0), T(0) }; ///< vtkRenderer::EnvironmentRight
 };
 
+/// Status::Ok when the frame has axes: up finite and non-zero, right finite
+/// with a non-zero component across up; else NonFinite or ZeroVector. A
+/// frame that is not Ok makes EnvironmentDirection zero and E black.
+template<typename T>
+Status ValidateEnvironmentFrame(const EnvironmentFrame<T>& frame) noexcept;
+
 /// A direction d in environment coordinates e = (d.(right x up), d.up,
-/// d.right), with up and right orthonormalized first. d need not be unit.
+/// d.right), with up and right orthonormalized first: up/|up|, then right
+/// minus its component along up, normalized. d need not be unit. Zero for a
+/// frame that ValidateEnvironmentFrame refuses.
 template<typename T>
 Vec3<T> EnvironmentDirection(const EnvironmentFrame<T>& frame, const Vec3<T>& d) noexcept;
 
@@ -73,7 +91,11 @@ template<typename T>
 glm::vec<2, T, glm::defaultp> EquirectangularCoordinates(const Vec3<T>& e) noexcept;
 
 /// A cube-map face (0..5) and (s, t) in [0, 1]^2 of a direction in
-/// environment coordinates (the OpenGL major-axis table).
+/// environment coordinates (the OpenGL major-axis table: +X sc = -z,
+/// tc = -y; -X sc = z, tc = -y; +Y sc = x, tc = z; -Y sc = x, tc = -z;
+/// +Z sc = x, tc = -y; -Z sc = -x, tc = -y; s = (sc/|ma| + 1)/2,
+/// t = (tc/|ma| + 1)/2). Ties of |x|, |y|, |z| go to the first in the order
+/// x, y, z; a zero component's sign is +. e = 0 gives face 0, (0.5, 0.5).
 template<typename T>
 struct CubeMapCoordinate
 {
@@ -104,19 +126,19 @@ public:
   {
     EnvironmentLayout layout = EnvironmentLayout::Equirectangular;
     int width = 0, height = 0, faces = 1;
-    int channels = 3;              ///< 1, 2, 3 or 4
-    bool srgb8 = false;            ///< uint8 data, sRGB-encoded
-    const void* data[6] = {};      ///< per face: uint8 or float, rows from row 0
-    int maximumSize = 0;           ///< > 0: halve until width and height <= it
+    int channels = 3;         ///< 1, 2, 3 or 4
+    bool srgb8 = false;       ///< uint8 data, sRGB-encoded
+    const void* data[6] = {}; ///< per face: uint8 or float, rows from row 0
+    int maximumSize = 0;      ///< > 0: halve until width and height <= it
   };
 
   /// What Prepare did, for the caller's messages.
   struct Report
   {
     Status status = Status::Ok;
-    std::string error;             ///< e.g. "a cube map needs 6 square faces of one size"
+    std::string error;               ///< e.g. "a cube map needs 6 square faces of one size"
     std::size_t nonFiniteTexels = 0; ///< NaN or Inf texels replaced by 0
-    int halvings = 0;              ///< times the image was halved to fit maximumSize
+    int halvings = 0;                ///< times the image was halved to fit maximumSize
   };
 
   /// Fills this image from `source` (see the file comment for the rules).
@@ -126,16 +148,25 @@ public:
   Vec3<float> Texel(int face, int i, int j) const noexcept;
 };
 
-/// Bilinear lookup at (u, v) in [0, 1]^2 on one face: u wraps when `wrapU`
-/// (longitude), else it is clamped; v is always clamped.
+/// Bilinear lookup at (u, v) in [0, 1]^2 on one face (u and v are clamped
+/// to [0, 1] first, NaN to 0): x = u W - 0.5, y = v H - 0.5 in texel units,
+/// y clamped to [0, H - 1]; with `wrapU` (longitude) columns floor(x) and
+/// floor(x) + 1 wrap modulo W, else x is clamped to [0, W - 1]. Weights
+/// fx = x - floor(x), fy likewise, combined as a + (b - a) f (written out,
+/// not GLSL's mix, so that equal texels give exactly their value), first
+/// along x (rows j0 and j1) then along y. Black for an empty image
+/// or a face out of range.
 template<typename T>
 Vec3<T> BilinearLookup(const EnvironmentImage& image,
   int face,
   const glm::vec<2, T, glm::defaultp>& uv,
   bool wrapU) noexcept;
 
-/// E(d): the environment's radiance in world direction d (need not be unit).
-/// A zero or non-finite d gives black.
+/// E(d): the environment's radiance in world direction d (need not be unit:
+/// it is normalized first). A zero or non-finite d, an empty image or a
+/// degenerate frame give black. Equirectangular: BilinearLookup of face 0 at
+/// EquirectangularCoordinates, u wrapping; cube map: of the face of
+/// CubeMapCoordinates, clamped at its edges.
 template<typename T>
 Vec3<T> SampleEnvironment(const EnvironmentImage& image,
   const EnvironmentFrame<T>& frame,

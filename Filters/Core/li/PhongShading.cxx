@@ -133,7 +133,8 @@ ParameterCheck ValidateMaterial(const Material<T>& material) noexcept
 {
   for (const auto& [color, field] : { std::pair<const Vec3<T>&, const char*>{ material.ka, "ka" },
          { material.kd, "kd" },
-         { material.ks, "ks" } })
+         { material.ks, "ks" },
+         { material.kr, "kr" } })
   {
     const ParameterCheck check = CheckColor(color, field);
     if (!check.Ok())

@@ -17,12 +17,24 @@
  * (1 for distant ones), spot_i = SpotFactor(...) for spot lights (1 otherwise).
  * Ambient terms are neither attenuated nor cut by a spot cone: ambient light is
  * non-directional, so the whole ambient sum is one constant per material.
+ *
+ * Beyond Phong, the mirror reflection of the surroundings (li/Environment.h):
+ *
+ *   I += kr E(r_v),   r_v = 2(n.v)n - v
+ *
+ * with kr the material's reflectivity and E the environment's linear RGB
+ * radiance along r_v (SampleEnvironment, in ShadingOptions::environmentFrame),
+ * n the normal after the two-sided flip. It is added only when
+ * ShadingOptions::environment is set and not empty and kr is not zero
+ * (otherwise nothing is sampled), before the clamp.
+ *
  * Products of colours are per channel. The result is clamped to [0, 1] per
  * channel unless clamping is switched off.
  */
 #ifndef LI_PHONG_SHADING_H
 #define LI_PHONG_SHADING_H
 
+#include "li/Environment.h"
 #include "li/PhongTerms.h"
 #include "li/Reflect.h"
 #include "li/Vector.h"
@@ -75,6 +87,7 @@ struct Material
   Vec3<T> kd{ T(0.7) };
   Vec3<T> ks{ T(0.2) };
   T shininess = T(10); ///< alpha >= 0, unbounded
+  Vec3<T> kr{ T(0) };  ///< reflectivity of the environment term, >= 0 (0: none)
 };
 
 enum class SpecularModel : std::uint8_t
@@ -90,6 +103,10 @@ struct ShadingOptions
   SpecularModel specular = SpecularModel::Phong;
   bool clamp = true;     ///< clamp the result to [0, 1]
   bool twoSided = false; ///< flip n when it faces away from the eye
+  /// The environment of the term kr E(r_v); null or empty: no such term.
+  /// Not owned: it must outlive the shading calls.
+  const EnvironmentImage* environment = nullptr;
+  EnvironmentFrame<T> environmentFrame; ///< its orientation (up, right)
 };
 
 /// Where and how a point is seen: all three vectors away from the surface.
@@ -126,7 +143,7 @@ struct ParameterCheck
 template<typename T>
 ParameterCheck ValidateLight(const Light<T>& light) noexcept;
 
-/// Checks a material: finite, non-negative ka, kd, ks and shininess.
+/// Checks a material: finite, non-negative ka, kd, ks, kr and shininess.
 template<typename T>
 ParameterCheck ValidateMaterial(const Material<T>& material) noexcept;
 
@@ -242,6 +259,11 @@ inline ShadeResult<T> PhongShading(const SurfacePoint<T>& point,
   for (const Light<T>& light : lights)
   {
     color += DirectTerm(point.position, normal, v.normal, material, light, options.specular);
+  }
+  if (options.environment && !options.environment->Empty() && material.kr != Vec3<T>(T(0)))
+  {
+    color += material.kr *
+      SampleEnvironment(*options.environment, options.environmentFrame, Reflect(v.normal, normal));
   }
   if (!IsFinite(color))
   {
