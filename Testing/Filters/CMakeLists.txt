@@ -11,6 +11,10 @@ li_add_gtest(TestReflectionVectors
   SOURCES TestReflectionVectors.cxx
   LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
   LABELS filters)
+li_add_gtest(TestEnvironmentInput
+  SOURCES TestEnvironmentInput.cxx
+  LIBRARIES LocalIllumination::Filters VTK::RenderingCore VTK::CommonDataModel VTK::CommonExecutionModel
+  LABELS filters)
 li_add_gtest(TestPhongShading
   SOURCES TestPhongShading.cxx
   LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore VTK::FiltersSources VTK::CommonDataModel
