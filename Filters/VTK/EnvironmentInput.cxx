@@ -335,6 +335,31 @@ bool EnvironmentFromTexture(vtkTexture* texture,
   return PrepareFaces(li::EnvironmentLayout::CubeMap, faces, maximumSize, out, error, warning);
 }
 
+vtkMTimeType EnvironmentTextureMTime(vtkTexture* texture)
+{
+  if (!texture)
+  {
+    return 0;
+  }
+  vtkMTimeType t = texture->GetMTime();
+  for (int p = 0; p < texture->GetNumberOfInputPorts(); ++p)
+  {
+    if (texture->GetNumberOfInputConnections(p) < 1)
+    {
+      continue;
+    }
+    if (vtkAlgorithm* producer = texture->GetInputAlgorithm(p, 0))
+    {
+      t = std::max(t, producer->GetMTime());
+    }
+    if (vtkDataObject* data = texture->GetInputDataObject(p, 0))
+    {
+      t = std::max(t, data->GetMTime());
+    }
+  }
+  return t;
+}
+
 bool MakeEnvironmentFrame(const double up[3],
   const double right[3],
   const char* upName,

@@ -82,6 +82,13 @@ LOCALILLUMINATIONFILTERS_EXPORT bool EnvironmentFromTexture(vtkTexture* texture,
   std::string& warning);
 
 /**
+ * The latest MTime of a texture, its input producers and their current
+ * outputs, without updating anything (for an algorithm's GetMTime). 0 for
+ * null.
+ */
+LOCALILLUMINATIONFILTERS_EXPORT vtkMTimeType EnvironmentTextureMTime(vtkTexture* texture);
+
+/**
  * The frame of vtkRenderer::EnvironmentUp and EnvironmentRight (ParaView's
  * Environment North and East). Returns false with `error` naming them when
  * they have no axes (li::ValidateEnvironmentFrame).

@@ -2,6 +2,7 @@
 #include "vtkLightingAlgorithm.h"
 
 #include "ArrayRecycler.h"
+#include "EnvironmentInput.h"
 #include "LightingInputs.h"
 
 #include "vtkCamera.h"
@@ -9,6 +10,7 @@
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLight.h"
@@ -16,15 +18,20 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTexture.h"
 
 #include <algorithm>
 
 vtkCxxSetObjectMacro(vtkLightingAlgorithm, Lights, vtkLightCollection);
 vtkCxxSetObjectMacro(vtkLightingAlgorithm, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkLightingAlgorithm, EnvironmentTexture, vtkTexture);
 
 vtkLightingAlgorithm::vtkLightingAlgorithm()
   : Recycler(new li::vtk::detail::ArrayRecycler)
+  , Environment(new li::vtk::EnvironmentCache)
 {
+  this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::NORMALS);
 }
@@ -33,6 +40,17 @@ vtkLightingAlgorithm::~vtkLightingAlgorithm()
 {
   this->SetLights(nullptr);
   this->SetCamera(nullptr);
+  this->SetEnvironmentTexture(nullptr);
+}
+
+void vtkLightingAlgorithm::SetEnvironmentConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkLightingAlgorithm::SetEnvironmentData(vtkImageData* image)
+{
+  this->SetInputData(1, image);
 }
 
 void vtkLightingAlgorithm::SetRenderer(vtkRenderer* renderer)
@@ -108,16 +126,108 @@ vtkSmartPointer<vtkDataArray> vtkLightingAlgorithm::NewOutputArray(int dataType,
 
 vtkMTimeType vtkLightingAlgorithm::GetMTime()
 {
-  return std::max(this->Superclass::GetMTime(),
+  vtkMTimeType t = std::max(this->Superclass::GetMTime(),
     li::vtk::detail::LightingMTime(this->Lights, this->Renderer, this->Camera));
+  if (this->UsesEnvironment())
+  {
+    vtkTexture* texture = this->EnvironmentTexture;
+    if (!texture && this->Renderer)
+    {
+      texture = this->Renderer->GetEnvironmentTexture();
+    }
+    t = std::max(t, li::vtk::EnvironmentTextureMTime(texture));
+  }
+  return t;
 }
 
-int vtkLightingAlgorithm::FillInputPortInformation(int, vtkInformation* info)
+int vtkLightingAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
 {
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
+}
+
+int vtkLightingAlgorithm::RequestUpdateExtent(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  {
+    // The environment is one image, whichever piece of the surface this is.
+    vtkInformation* info = inputVector[1]->GetInformationObject(0);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()),
+        6);
+    }
+  }
+  return 1;
+}
+
+bool vtkLightingAlgorithm::ResolveEnvironment(vtkInformationVector** inputVector,
+  const li::EnvironmentImage*& image,
+  li::EnvironmentFrame<double>& frame,
+  std::string& error,
+  std::string& warning)
+{
+  image = nullptr;
+  error.clear();
+  warning.clear();
+  const bool port = this->GetNumberOfInputConnections(1) > 0;
+  vtkTexture* rendererTexture = this->Renderer ? this->Renderer->GetEnvironmentTexture() : nullptr;
+  if (!port && !this->EnvironmentTexture && !rendererTexture)
+  {
+    return true; // no environment
+  }
+  std::string source;
+  std::string why;
+  std::string note;
+  bool ok = false;
+  if (port || this->EnvironmentTexture)
+  {
+    source = port ? "the environment image (input port 1)" : "EnvironmentTexture";
+    ok = li::vtk::MakeEnvironmentFrame(this->EnvironmentUp,
+           this->EnvironmentRight,
+           "EnvironmentUp",
+           "EnvironmentRight",
+           frame,
+           why) &&
+      (port ? this->Environment->Update(
+                vtkImageData::GetData(inputVector[1], 0), this->MaximumEnvironmentSize, why, note)
+            : this->Environment->Update(
+                this->EnvironmentTexture, this->MaximumEnvironmentSize, why, note));
+  }
+  else
+  {
+    source = "the Renderer's environment texture";
+    ok = li::vtk::RendererEnvironmentFrame(this->Renderer, frame, why) &&
+      this->Environment->Update(rendererTexture, this->MaximumEnvironmentSize, why, note);
+  }
+  if (!ok)
+  {
+    error = source + ": " + why;
+    return false;
+  }
+  if (!note.empty())
+  {
+    warning = source + ": " + note;
+  }
+  image = &this->Environment->Image();
+  return true;
 }
 
 vtkDataArray* vtkLightingAlgorithm::GetInputNormals(vtkDataSet* input, int& association)
@@ -229,4 +339,10 @@ void vtkLightingAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReportInvalid: " << this->ReportInvalid << "\n";
   os << indent << "NumberOfInvalidPoints: " << this->NumberOfInvalidPoints << "\n";
   os << indent << "ReuseOutputArrays: " << this->ReuseOutputArrays << "\n";
+  os << indent << "EnvironmentTexture: " << this->EnvironmentTexture << "\n";
+  os << indent << "EnvironmentUp: (" << this->EnvironmentUp[0] << ", " << this->EnvironmentUp[1]
+     << ", " << this->EnvironmentUp[2] << ")\n";
+  os << indent << "EnvironmentRight: (" << this->EnvironmentRight[0] << ", "
+     << this->EnvironmentRight[1] << ", " << this->EnvironmentRight[2] << ")\n";
+  os << indent << "MaximumEnvironmentSize: " << this->MaximumEnvironmentSize << "\n";
 }

@@ -15,6 +15,22 @@
  * added; every input array is kept. Output arrays are recycled across
  * executions (ReuseOutputArrays).
  *
+ * It also holds the environment of the mirror term kr E(r_v) (li/Environment.h),
+ * used only when the subclass needs it (vtkPhongShading with a non-zero
+ * Reflectivity, vtkReflectionVectors with GenerateEnvironmentColor): the first
+ * of
+ * 1. an equirectangular vtkImageData on the optional input port 1 (the
+ *    ParaView route: SetEnvironmentConnection or SetEnvironmentData),
+ * 2. EnvironmentTexture, a vtkTexture (equirectangular, or a cube map with
+ *    six inputs),
+ * 3. the Renderer's environment texture (vtkRenderer::GetEnvironmentTexture),
+ *    oriented by the Renderer's EnvironmentUp and EnvironmentRight;
+ * 1 and 2 are oriented by EnvironmentUp and EnvironmentRight. The texels are
+ * converted by li::vtk::EnvironmentFromImage/EnvironmentFromTexture (8-bit =
+ * sRGB, float = linear; see EnvironmentInput.h), downsampled to
+ * MaximumEnvironmentSize when set, and kept between executions until the
+ * image, texture or size limit change.
+ *
  * @sa vtkReflectionVectors vtkPhongShading li::vtk::ConvertLight
  */
 #ifndef vtkLightingAlgorithm_h
@@ -29,7 +45,10 @@
 #include <memory>     // for std::unique_ptr
 #include <string>     // for std::string
 
+class vtkAlgorithmOutput;
 class vtkCamera;
+class vtkImageData;
+class vtkTexture;
 class vtkDataArray;
 class vtkDataSet;
 class vtkLight;
@@ -37,8 +56,12 @@ class vtkLightCollection;
 class vtkRenderer;
 namespace li
 {
+class EnvironmentImage;
+template<typename T>
+struct EnvironmentFrame;
 namespace vtk
 {
+class EnvironmentCache;
 namespace detail
 {
 class ArrayRecycler;
@@ -155,8 +178,57 @@ public:
    */
   vtkIdType GetNumberOfReusedArrays() const;
 
+  ///@{
   /**
-   * Includes the lights', renderer's and camera's modification times.
+   * The environment as an equirectangular image on input port 1 (optional):
+   * the first choice when connected. Default: none.
+   */
+  void SetEnvironmentConnection(vtkAlgorithmOutput* output);
+  void SetEnvironmentData(vtkImageData* image);
+  ///@}
+
+  ///@{
+  /**
+   * The environment as a texture, used when input port 1 is not connected:
+   * an equirectangular image (input 0), or a cube map (CubeMap on, six
+   * inputs in OpenGL's order +X, -X, +Y, -Y, +Z, -Z). Default: nullptr (then
+   * the Renderer's environment texture, if any).
+   */
+  virtual void SetEnvironmentTexture(vtkTexture* texture);
+  vtkGetObjectMacro(EnvironmentTexture, vtkTexture);
+  ///@}
+
+  ///@{
+  /**
+   * The orientation of the environment of input port 1 or EnvironmentTexture
+   * (the Renderer's environment uses the Renderer's EnvironmentUp and
+   * EnvironmentRight): the environment's up (the top row of an
+   * equirectangular image, ParaView's Environment North) and right (its
+   * centre column, Environment East); right loses its component along up.
+   * Must be finite, up non-zero and right not parallel to it. Defaults:
+   * (0, 1, 0) and (1, 0, 0), vtkRenderer's.
+   */
+  vtkSetVector3Macro(EnvironmentUp, double);
+  vtkGetVector3Macro(EnvironmentUp, double);
+  vtkSetVector3Macro(EnvironmentRight, double);
+  vtkGetVector3Macro(EnvironmentRight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest width and height of the environment's texels: a larger image is
+   * halved (2x2 box average) until it fits, with a warning. Set it to the
+   * GPU's texture size limit to sample the data the Phong mapper samples.
+   * Default: 0, no limit.
+   */
+  vtkSetClampMacro(MaximumEnvironmentSize, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumEnvironmentSize, int);
+  ///@}
+
+  /**
+   * Includes the lights', renderer's and camera's modification times and,
+   * while the subclass uses the environment, EnvironmentTexture's and its
+   * inputs'.
    */
   vtkMTimeType GetMTime() override;
 
@@ -164,8 +236,30 @@ protected:
   vtkLightingAlgorithm();
   ~vtkLightingAlgorithm() override;
 
-  /// Any vtkDataSet, or a vtkCompositeDataSet of them.
+  /// Port 0: any vtkDataSet, or a vtkCompositeDataSet of them; port 1
+  /// (optional): the environment, a vtkImageData.
   int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /// Asks for the whole environment image on port 1 (one piece).
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Whether this execution needs the environment (see the class comment).
+  virtual bool UsesEnvironment() { return false; }
+
+  /**
+   * The environment of this execution: input port 1, else EnvironmentTexture,
+   * else the Renderer's environment texture (see the class comment), with its
+   * frame. `image` is null when there is none (not an error: the caller
+   * decides); returns false with `error` naming the source and the problem
+   * when there is one but it cannot be used. `warning` is empty or says what
+   * was replaced or downsampled, for the caller to report. `image` stays
+   * valid until the next call.
+   */
+  bool ResolveEnvironment(vtkInformationVector** inputVector,
+    const li::EnvironmentImage*& image,
+    li::EnvironmentFrame<double>& frame,
+    std::string& error,
+    std::string& warning);
 
   /**
    * Computes a subclass's arrays for one dataset (the input, or one leaf of
@@ -237,6 +331,10 @@ protected:
   bool ReportInvalid = false;
   vtkIdType NumberOfInvalidPoints = 0;
   bool ReuseOutputArrays = true;
+  vtkTexture* EnvironmentTexture = nullptr;
+  double EnvironmentUp[3] = { 0.0, 1.0, 0.0 };
+  double EnvironmentRight[3] = { 1.0, 0.0, 0.0 };
+  int MaximumEnvironmentSize = 0;
 
 private:
   /**
@@ -248,6 +346,7 @@ private:
   vtkDataArray* GetInputNormals(vtkDataSet* input, int& association);
 
   std::unique_ptr<li::vtk::detail::ArrayRecycler> Recycler;
+  std::unique_ptr<li::vtk::EnvironmentCache> Environment;
 
   vtkLightingAlgorithm(const vtkLightingAlgorithm&) = delete;
   void operator=(const vtkLightingAlgorithm&) = delete;

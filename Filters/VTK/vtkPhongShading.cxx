@@ -86,6 +86,13 @@ void vtkPhongShading::SetSpecularPower(double power)
   this->EnsureProperty()->SetSpecularPower(power);
 }
 
+bool vtkPhongShading::UsesEnvironment()
+{
+  // NaN counts: it is refused at execution.
+  return !(
+    this->Reflectivity[0] == 0.0 && this->Reflectivity[1] == 0.0 && this->Reflectivity[2] == 0.0);
+}
+
 vtkMTimeType vtkPhongShading::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
@@ -186,6 +193,34 @@ int vtkPhongShading::RequestData(vtkInformation*,
     this->SpecularModel == BLINN_PHONG ? li::SpecularModel::BlinnPhong : li::SpecularModel::Phong;
   options.clamp = this->Clamp;
   options.twoSided = this->TwoSided;
+  if (this->UsesEnvironment())
+  {
+    material.kr = glm::dvec3(this->Reflectivity[0], this->Reflectivity[1], this->Reflectivity[2]);
+    if (!li::ValidateMaterial(material).Ok())
+    {
+      std::ostringstream message;
+      message << "Reflectivity must be finite and non-negative, got (" << material.kr.x << ", "
+              << material.kr.y << ", " << material.kr.z << "); no PhongColor computed.";
+      return this->RefuseExecution(execution, message.str());
+    }
+    std::string warning;
+    if (!this->ResolveEnvironment(
+          inputVector, options.environment, options.environmentFrame, error, warning))
+    {
+      return this->RefuseExecution(
+        execution, "Invalid environment, no PhongColor computed: " + error);
+    }
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< warning);
+    }
+    if (!options.environment || options.environment->Empty())
+    {
+      vtkWarningMacro("Reflectivity is non-zero but there is no environment (input port 1, "
+                      "EnvironmentTexture or the Renderer's environment texture): no kr E(r_v) "
+                      "term.");
+    }
+  }
 
   auto process = [&](vtkDataSet* in,
                    vtkDataSet* out,
@@ -264,6 +299,8 @@ void vtkPhongShading::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Property: " << this->Property << "\n";
   os << indent << "ShininessOverride: " << this->ShininessOverride << "\n";
+  os << indent << "Reflectivity: (" << this->Reflectivity[0] << ", " << this->Reflectivity[1]
+     << ", " << this->Reflectivity[2] << ")\n";
   os << indent << "GlobalAmbient: (" << this->GlobalAmbient[0] << ", " << this->GlobalAmbient[1]
      << ", " << this->GlobalAmbient[2] << ")\n";
   os << indent << "SpecularModel: " << (this->SpecularModel == BLINN_PHONG ? "BlinnPhong" : "Phong")

@@ -12,7 +12,21 @@
  * evaluated by the core's li::PhongShading (see li/PhongShading.h), with
  * S_i = max(0, r_i.v)^alpha (Phong) or max(0, n.h_i)^alpha (Blinn-Phong), the
  * attenuation att_i = 1/(a + b q + c q^2) and the spot factor for positional
- * lights, and the result clamped to [0, 1] per channel unless Clamp is off.
+ * lights. Beyond Phong, the mirror reflection of the surroundings:
+ *
+ *   I += kr E(r_v),   r_v = 2(n.v)n - v
+ *
+ * with kr = Reflectivity (per channel, default 0: no term) and E the
+ * environment's linear RGB radiance along r_v (li::SampleEnvironment; n is
+ * the normal after the two-sided flip). The environment is, in this order,
+ * an equirectangular image on input port 1 (SetEnvironmentConnection), the
+ * EnvironmentTexture (equirectangular or cube map), or the Renderer's
+ * environment texture, converted by li::vtk::EnvironmentFromImage /
+ * EnvironmentFromTexture (8-bit = sRGB, float = linear) and oriented by
+ * EnvironmentUp and EnvironmentRight (the Renderer's own for its texture);
+ * see vtkLightingAlgorithm. With Reflectivity 0 no environment is read,
+ * converted or sampled. The result is clamped to [0, 1] per channel unless
+ * Clamp is off (after the environment term).
  *
  * The output is the input plus a float RGB point array `PhongColor` and, with
  * GenerateUnsignedCharColors, a uint8 RGB point array `PhongColorRGB`
@@ -38,12 +52,19 @@
  *
  * Invalid light or material parameters give a vtkErrorMacro naming the light
  * (index, type) or the vtkProperty field; the filter then fails and the output
- * is the input without new arrays.
+ * is the input without new arrays. So does, with a non-zero Reflectivity, an
+ * environment that is not one (a 3-D image, no scalars, more than 4
+ * components, a cube map without six square faces of one size, ...), named
+ * with its source. NaN or Inf texels (replaced by 0) and a downsampled
+ * environment give a warning; a non-zero Reflectivity without any
+ * environment gives a warning and no term.
  *
  * Works on vtkDataSet and composite datasets; threaded with vtkSMPTools
  * (result independent of the backend); progress and AbortExecute.
  *
- * @sa vtkReflectionVectors li::PhongShading li::vtk::ConvertLight vtkProperty
+ * @sa vtkReflectionVectors li::PhongShading li::SampleEnvironment
+ * li::vtk::EnvironmentFromTexture li::vtk::ConvertLight vtkProperty
+ * vtkLightingAlgorithm
  */
 #ifndef vtkPhongShading_h
 #define vtkPhongShading_h
@@ -101,6 +122,17 @@ public:
    */
   vtkSetMacro(ShininessOverride, double);
   vtkGetMacro(ShininessOverride, double);
+  ///@}
+
+  ///@{
+  /**
+   * Reflectivity kr (RGB) of the environment term kr E(r_v): the fraction of
+   * the environment's radiance mirrored by the surface, per channel, finite
+   * and >= 0. Default: (0, 0, 0), no environment term (nothing about the
+   * environment is read).
+   */
+  vtkSetVector3Macro(Reflectivity, double);
+  vtkGetVector3Macro(Reflectivity, double);
   ///@}
 
   ///@{
@@ -167,7 +199,11 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// A non-zero Reflectivity.
+  bool UsesEnvironment() override;
+
   vtkProperty* Property = nullptr;
+  double Reflectivity[3] = { 0.0, 0.0, 0.0 };
   double ShininessOverride = -1.0;
   double GlobalAmbient[3] = { 0.0, 0.0, 0.0 };
   int SpecularModel = PHONG;

@@ -13,7 +13,7 @@ li_add_gtest(TestReflectionVectors
   LABELS filters)
 li_add_gtest(TestEnvironmentInput
   SOURCES TestEnvironmentInput.cxx
-  LIBRARIES LocalIllumination::Filters VTK::RenderingCore VTK::CommonDataModel VTK::CommonExecutionModel
+  LIBRARIES LocalIllumination::Filters LocalIlluminationTestHeaders VTK::RenderingCore VTK::CommonDataModel VTK::CommonExecutionModel
   LABELS filters)
 li_add_gtest(TestPhongShading
   SOURCES TestPhongShading.cxx

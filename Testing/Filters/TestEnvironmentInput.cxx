@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // li::vtk::EnvironmentFromImage / EnvironmentFromTexture and EnvironmentCache:
 // the rules of EnvironmentInput.h, one by one, with their messages.
+#include "EnvironmentImages.h"
 #include "EnvironmentInput.h"
 
 #include "vtkDoubleArray.h"
@@ -24,33 +25,9 @@
 
 namespace
 {
-/// A w x h x d image whose scalars are an array of type ArrayT with
-/// `components` components, value(t, c) at tuple t.
-template<typename ArrayT, typename F>
-vtkSmartPointer<vtkImageData> MakeImage(int w, int h, int d, int components, F value)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(w, h, d);
-  vtkNew<ArrayT> scalars;
-  scalars->SetName("texels");
-  scalars->SetNumberOfComponents(components);
-  scalars->SetNumberOfTuples(vtkIdType(w) * h * d);
-  for (vtkIdType t = 0; t < scalars->GetNumberOfTuples(); ++t)
-  {
-    for (int c = 0; c < components; ++c)
-    {
-      scalars->SetComponent(t, c, value(t, c));
-    }
-  }
-  image->GetPointData()->SetScalars(scalars);
-  return image;
-}
-
-vtkSmartPointer<vtkImageData> Constant(float r, float g, float b, int w = 4, int h = 2)
-{
-  const float rgb[3] = { r, g, b };
-  return MakeImage<vtkFloatArray>(w, h, 1, 3, [&](vtkIdType, int c) { return rgb[c]; });
-}
+using li::testing::ConstantEnvironment;
+using li::testing::CubeMapEnvironment;
+using li::testing::MakeEnvironmentImage;
 
 ::testing::AssertionResult Contains(const std::string& text, const std::string& part)
 {
@@ -82,27 +59,19 @@ Converted FromTexture(vtkTexture* texture, int maximumSize = 0)
   return c;
 }
 
-/// A cube-map texture of `faces` square faces of `size` (face `oddFace` of
-/// `oddSize`), face f filled with the value f.
+/// Face f filled with the value f.
 vtkSmartPointer<vtkTexture> CubeTexture(int faces, int size, int oddFace = -1, int oddSize = 0)
 {
-  auto texture = vtkSmartPointer<vtkTexture>::New();
-  texture->CubeMapOn();
-  for (int f = 0; f < faces; ++f)
-  {
-    const int s = f == oddFace ? oddSize : size;
-    texture->SetInputDataObject(
-      f, MakeImage<vtkFloatArray>(s, s, 1, 3, [&](vtkIdType, int) { return float(f); }));
-  }
-  return texture;
+  return CubeMapEnvironment(
+    faces, size, [](int f, int) { return f; }, oddFace, oddSize);
 }
 } // namespace
 
 TEST(EnvironmentInput, FloatImageIsLinearAndKeepsItsTexels)
 {
   // 4 x 2, texel t = (t, 2t, -t/4): rows from row 0, the points' order.
-  const auto image =
-    MakeImage<vtkFloatArray>(4, 2, 1, 3, [](vtkIdType t, int c) { return float(t) * (c + 1); });
+  const auto image = MakeEnvironmentImage<vtkFloatArray>(
+    4, 2, 1, 3, [](vtkIdType t, int c) { return float(t) * (c + 1); });
   const Converted c = FromImage(image);
   ASSERT_TRUE(c.ok) << c.error;
   EXPECT_EQ(c.warning, "");
@@ -115,7 +84,7 @@ TEST(EnvironmentInput, FloatImageIsLinearAndKeepsItsTexels)
 
 TEST(EnvironmentInput, UnsignedCharIsSrgbOthersAreLinear)
 {
-  const auto bytes = MakeImage<vtkUnsignedCharArray>(
+  const auto bytes = MakeEnvironmentImage<vtkUnsignedCharArray>(
     2, 1, 1, 3, [](vtkIdType t, int c) { return t == 0 ? 128.0 * (c == 0) : 255.0; });
   const Converted c = FromImage(bytes);
   ASSERT_TRUE(c.ok) << c.error;
@@ -123,12 +92,13 @@ TEST(EnvironmentInput, UnsignedCharIsSrgbOthersAreLinear)
   EXPECT_NEAR(c.image.Texel(0, 0, 0).x, 0.2158605, 1e-6);
   EXPECT_EQ(c.image.Texel(0, 1, 0), glm::vec3(1));
   // double: linear, rounded to float.
-  const auto doubles = MakeImage<vtkDoubleArray>(1, 1, 1, 1, [](vtkIdType, int) { return 0.5; });
+  const auto doubles =
+    MakeEnvironmentImage<vtkDoubleArray>(1, 1, 1, 1, [](vtkIdType, int) { return 0.5; });
   const Converted d = FromImage(doubles);
   ASSERT_TRUE(d.ok) << d.error;
   EXPECT_EQ(d.image.Texel(0, 0, 0), glm::vec3(0.5f));
   // unsigned short: normalized by 65535, linear.
-  const auto shorts = MakeImage<vtkUnsignedShortArray>(
+  const auto shorts = MakeEnvironmentImage<vtkUnsignedShortArray>(
     1, 1, 1, 4, [](vtkIdType, int c) { return 65535.0 / (c + 1); });
   const Converted s = FromImage(shorts);
   ASSERT_TRUE(s.ok) << s.error;
@@ -136,7 +106,8 @@ TEST(EnvironmentInput, UnsignedCharIsSrgbOthersAreLinear)
   EXPECT_NEAR(s.image.Texel(0, 0, 0).y, 0.5, 1e-4);
   EXPECT_NEAR(s.image.Texel(0, 0, 0).z, 1.0 / 3.0, 1e-4);
   // signed integers: refused, naming the type.
-  const auto ints = MakeImage<vtkIntArray>(1, 1, 1, 3, [](vtkIdType, int) { return 1.0; });
+  const auto ints =
+    MakeEnvironmentImage<vtkIntArray>(1, 1, 1, 3, [](vtkIdType, int) { return 1.0; });
   const Converted i = FromImage(ints);
   EXPECT_FALSE(i.ok);
   EXPECT_TRUE(Contains(i.error, "scalars are of type int"));
@@ -146,21 +117,23 @@ TEST(EnvironmentInput, UnsignedCharIsSrgbOthersAreLinear)
 TEST(EnvironmentInput, BadImagesAreErrorsNamingTheProblem)
 {
   EXPECT_TRUE(Contains(FromImage(nullptr).error, "is missing"));
-  EXPECT_TRUE(FromImage(Constant(1, 1, 1, 4, 2)).ok);
+  EXPECT_TRUE(FromImage(ConstantEnvironment(1, 1, 1, 4, 2)).ok);
   vtkNew<vtkImageData> empty;
   EXPECT_TRUE(Contains(FromImage(empty).error, "has no points"));
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(4, 2, 1);
   EXPECT_TRUE(Contains(FromImage(noScalars).error, "has no point scalars"));
-  const auto volume = MakeImage<vtkFloatArray>(4, 2, 3, 3, [](vtkIdType, int) { return 1.0; });
+  const auto volume =
+    MakeEnvironmentImage<vtkFloatArray>(4, 2, 3, 3, [](vtkIdType, int) { return 1.0; });
   const Converted v = FromImage(volume);
   EXPECT_FALSE(v.ok);
   EXPECT_TRUE(Contains(v.error, "is 3-D (4 x 2 x 3 points)"));
-  const auto five = MakeImage<vtkFloatArray>(4, 2, 1, 5, [](vtkIdType, int) { return 1.0; });
+  const auto five =
+    MakeEnvironmentImage<vtkFloatArray>(4, 2, 1, 5, [](vtkIdType, int) { return 1.0; });
   EXPECT_TRUE(Contains(FromImage(five).error, "scalars have 5 components"));
   // An image in the x-z plane is 2-D: its non-unit dimensions are taken.
   const Converted xz =
-    FromImage(MakeImage<vtkFloatArray>(4, 1, 2, 3, [](vtkIdType, int) { return 1.0; }));
+    FromImage(MakeEnvironmentImage<vtkFloatArray>(4, 1, 2, 3, [](vtkIdType, int) { return 1.0; }));
   ASSERT_TRUE(xz.ok) << xz.error;
   EXPECT_EQ(xz.image.width, 4);
   EXPECT_EQ(xz.image.height, 2);
@@ -169,7 +142,7 @@ TEST(EnvironmentInput, BadImagesAreErrorsNamingTheProblem)
 TEST(EnvironmentInput, WarnsOfNonFiniteTexelsAndDownsampling)
 {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const auto image = MakeImage<vtkFloatArray>(
+  const auto image = MakeEnvironmentImage<vtkFloatArray>(
     8, 4, 1, 3, [&](vtkIdType t, int c) { return (t == 3 || t == 9) && c == 1 ? nan : 1.0f; });
   Converted c = FromImage(image);
   ASSERT_TRUE(c.ok) << c.error;
@@ -181,7 +154,7 @@ TEST(EnvironmentInput, WarnsOfNonFiniteTexelsAndDownsampling)
     "2 environment texels were NaN or Inf and were replaced by 0; the environment was "
     "downsampled from 8 x 4 to 2 x 1 texels (2 2x2 halvings) to fit the size limit of 2");
   EXPECT_EQ(c.image.width, 2);
-  const Converted fits = FromImage(Constant(1, 1, 1, 8, 4), 8);
+  const Converted fits = FromImage(ConstantEnvironment(1, 1, 1, 8, 4), 8);
   EXPECT_EQ(fits.warning, "");
   EXPECT_EQ(fits.image.width, 8);
 }
@@ -193,7 +166,7 @@ TEST(EnvironmentInput, TexturesEquirectangularAndCubeMap)
   EXPECT_TRUE(Contains(FromTexture(unconnected).error, "has no input image"));
   // Equirectangular through a pipeline connection: the producer is updated.
   vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(Constant(0.25f, 0.5f, 0.75f));
+  producer->SetOutput(ConstantEnvironment(0.25f, 0.5f, 0.75f));
   vtkNew<vtkTexture> texture;
   texture->SetInputConnection(producer->GetOutputPort());
   const Converted e = FromTexture(texture);
@@ -215,7 +188,7 @@ TEST(EnvironmentInput, TexturesEquirectangularAndCubeMap)
     "faces must be square and of one size: face 3 is 8 x 8, face 0 4 x 4"));
   auto rectangular = CubeTexture(6, 4);
   rectangular->SetInputDataObject(
-    2, MakeImage<vtkFloatArray>(4, 2, 1, 3, [](vtkIdType, int) { return 1.0; }));
+    2, MakeEnvironmentImage<vtkFloatArray>(4, 2, 1, 3, [](vtkIdType, int) { return 1.0; }));
   EXPECT_TRUE(Contains(FromTexture(rectangular).error, "face 2 is 4 x 2"));
 }
 
@@ -223,7 +196,7 @@ TEST(EnvironmentInput, CacheConvertsOnlyWhenSomethingChanged)
 {
   li::vtk::EnvironmentCache cache;
   std::string error, warning;
-  const auto image = Constant(1, 2, 3);
+  const auto image = ConstantEnvironment(1, 2, 3);
   ASSERT_TRUE(cache.Update(image.Get(), 0, error, warning)) << error;
   EXPECT_TRUE(cache.Changed());
   EXPECT_EQ(cache.Image().Texel(0, 0, 0), glm::vec3(1, 2, 3));

@@ -2,14 +2,19 @@
 // vtkPhongShading: analytic Phong colours, every vtkLight and vtkProperty field
 // changing the result as the mapping documents, invalid parameters, invalid
 // normals, 8-bit output, composite input and SMP determinism.
+#include "EnvironmentImages.h"
 #include "FilterEvents.h"
 
 #include "vtkPhongShading.h"
+
+#include "EnvironmentInput.h"
+#include "li/PhongShading.h"
 
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkImageData.h"
 #include "vtkFloatArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -22,8 +27,10 @@
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSphereSource.h"
+#include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
@@ -667,4 +674,336 @@ TEST(PhongShading, ResultsAreIdenticalForEverySMPBackend)
   }
   EXPECT_EQ(differ, 0);
   EXPECT_GT(maxValue, 0.5) << "the scene must be lit for the comparison to mean anything";
+}
+
+namespace
+{
+/// A sphere of normals around the origin, seen from +z, with an extra array
+/// "Keep" that must survive; lights and material of Filter().
+struct EnvironmentScene
+{
+  vtkSmartPointer<vtkPolyData> input;
+  vtkSmartPointer<vtkLight> light = Distant(1, 2, 3);
+  vtkSmartPointer<vtkPhongShading> filter;
+  EnvironmentScene()
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(12);
+    sphere->Update();
+    this->input = sphere->GetOutput();
+    vtkNew<vtkFloatArray> keep;
+    keep->SetName("Keep");
+    keep->SetNumberOfTuples(this->input->GetNumberOfPoints());
+    keep->FillValue(7.0f);
+    this->input->GetPointData()->AddArray(keep);
+    this->filter = Filter(Collection({ this->light }));
+    this->filter->ClampOff();
+    this->filter->SetInputData(this->input);
+  }
+  /// PhongColor after an update (a deep copy), or empty with an error.
+  vtkSmartPointer<vtkFloatArray> Run()
+  {
+    this->filter->Modified();
+    this->filter->Update();
+    vtkDataArray* color = Out(this->filter)->GetPointData()->GetArray("PhongColor");
+    if (!color)
+    {
+      return nullptr;
+    }
+    auto copy = vtkSmartPointer<vtkFloatArray>::New();
+    copy->DeepCopy(color);
+    return copy;
+  }
+  /// The point arrays of the input are all in the output, with their values.
+  ::testing::AssertionResult KeepsInputArrays()
+  {
+    vtkPointData* pd = Out(this->filter)->GetPointData();
+    if (!pd->GetNormals() || !pd->GetArray("Keep") || pd->GetArray("Keep")->GetTuple1(0) != 7.0)
+    {
+      return ::testing::AssertionFailure() << "an input array was lost";
+    }
+    return ::testing::AssertionSuccess();
+  }
+};
+
+/// color = reference + kr E0 at every point, to float's rounding.
+::testing::AssertionResult AddsKrE0(vtkDataArray* color,
+  vtkDataArray* reference,
+  const glm::dvec3& kr,
+  const glm::dvec3& e0)
+{
+  if (!color || !reference || color->GetNumberOfTuples() != reference->GetNumberOfTuples())
+  {
+    return ::testing::AssertionFailure() << "missing PhongColor";
+  }
+  for (vtkIdType i = 0; i < color->GetNumberOfTuples(); ++i)
+  {
+    const glm::dvec3 expected = Tuple3(reference, i) + kr * e0;
+    ::testing::AssertionResult near = Near(Tuple3(color, i), expected, 1e-6);
+    if (!near)
+    {
+      return near << " at point " << i;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+using li::testing::ConstantEnvironment;
+using li::testing::CubeMapEnvironment;
+using li::testing::MakeEnvironmentImage;
+} // namespace
+
+TEST(PhongShadingEnvironment, ConstantEnvironmentAddsKrE0FromEachSource)
+{
+  EnvironmentScene s;
+  const vtkSmartPointer<vtkFloatArray> reference = s.Run();
+  ASSERT_NE(reference, nullptr);
+  const glm::dvec3 kr(0.5, 0.25, 0.75);
+  const glm::dvec3 e0(double(0.2f), double(0.4f), double(0.8f)); // the texels, floats
+  s.filter->SetReflectivity(kr.x, kr.y, kr.z);
+  // (a) an image on input port 1.
+  s.filter->SetEnvironmentData(ConstantEnvironment(0.2f, 0.4f, 0.8f));
+  auto events = Watch(s.filter);
+  EXPECT_TRUE(AddsKrE0(s.Run(), reference, kr, e0)) << "input port 1";
+  EXPECT_TRUE(s.KeepsInputArrays());
+  EXPECT_EQ(events->Errors + events->Warnings, 0) << events->Messages;
+  // 8-bit: sRGB-decoded.
+  s.filter->SetEnvironmentData(MakeEnvironmentImage<vtkUnsignedCharArray>(
+    2, 1, 1, 4, [](vtkIdType, int c) { return c == 3 ? 0.0 : 64.0 * (c + 1); }));
+  const glm::dvec3 decoded(float(li::SrgbToLinear(64 / 255.0)),
+    float(li::SrgbToLinear(128 / 255.0)),
+    float(li::SrgbToLinear(192 / 255.0)));
+  EXPECT_TRUE(AddsKrE0(s.Run(), reference, kr, decoded)) << "8-bit sRGB, alpha ignored";
+  // (b) EnvironmentTexture, a cube map, when port 1 is not connected.
+  s.filter->SetEnvironmentConnection(nullptr);
+  s.filter->SetEnvironmentTexture(CubeMapEnvironment(6, 2, [&](int, int c) { return e0[c]; }));
+  EXPECT_TRUE(AddsKrE0(s.Run(), reference, kr, e0)) << "cube map";
+  // (c) the Renderer's environment texture (its ambient adds to the
+  // reference: compare with the same renderer at Reflectivity 0).
+  s.filter->SetEnvironmentTexture(nullptr);
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(ConstantEnvironment(0.2f, 0.4f, 0.8f));
+  renderer->SetEnvironmentTexture(texture);
+  s.filter->SetRenderer(renderer);
+  s.filter->SetReflectivity(0, 0, 0);
+  const vtkSmartPointer<vtkFloatArray> withRenderer = s.Run();
+  s.filter->SetReflectivity(kr.x, kr.y, kr.z);
+  EXPECT_TRUE(AddsKrE0(s.Run(), withRenderer, kr, e0)) << "renderer";
+  EXPECT_EQ(events->Errors + events->Warnings, 0) << events->Messages;
+  // Clamp on: the term is added before the clamp.
+  s.filter->ClampOn();
+  const vtkSmartPointer<vtkFloatArray> clamped = s.Run();
+  ASSERT_NE(clamped, nullptr);
+  for (vtkIdType i = 0; i < clamped->GetNumberOfTuples(); ++i)
+  {
+    const glm::dvec3 sum = Tuple3(withRenderer, i) + kr * e0;
+    EXPECT_TRUE(Near(Tuple3(clamped, i), glm::clamp(sum, 0.0, 1.0), 1e-6)) << "point " << i;
+  }
+}
+
+TEST(PhongShadingEnvironment, TheEnvironmentIsSampledAlongTheViewReflectionInItsFrame)
+{
+  // A mirror (ka = kd = ks = 0, kr = 1): PhongColor = E(r_v) exactly as the
+  // core samples the image the adapter prepares, in the filter's frame.
+  EnvironmentScene s;
+  s.filter->GetProperty()->SetAmbient(0);
+  s.filter->GetProperty()->SetDiffuse(0);
+  s.filter->GetProperty()->SetSpecular(0);
+  s.filter->SetReflectivity(1, 1, 1);
+  const auto image = MakeEnvironmentImage<vtkFloatArray>(16,
+    8,
+    1,
+    3,
+    [](vtkIdType t, int c) { return float(c == 0 ? t % 16 : (c == 1 ? t / 16 : 1.0 + t % 5)); });
+  s.filter->SetEnvironmentData(image);
+  struct Case
+  {
+    glm::dvec3 up, right;
+    int maximumSize;
+  } cases[] = { { { 0, 1, 0 }, { 1, 0, 0 }, 0 },
+    { { 1, 0, 0 }, { 0, 0, 1 }, 0 },
+    { { 0, 0, -2 }, { 0, 3, 1 }, 0 },
+    { { 0, 1, 0 }, { 1, 0, 0 }, 4 } };
+  vtkSmartPointer<vtkFloatArray> previous;
+  for (const Case& c : cases)
+  {
+    s.filter->SetEnvironmentUp(c.up.x, c.up.y, c.up.z);
+    s.filter->SetEnvironmentRight(c.right.x, c.right.y, c.right.z);
+    s.filter->SetMaximumEnvironmentSize(c.maximumSize);
+    auto events = Watch(s.filter);
+    const vtkSmartPointer<vtkFloatArray> color = s.Run();
+    ASSERT_NE(color, nullptr) << events->Messages;
+    EXPECT_EQ(events->Warnings, c.maximumSize > 0 ? 1 : 0) << events->Messages;
+    li::EnvironmentImage prepared;
+    std::string error, warning;
+    ASSERT_TRUE(li::vtk::EnvironmentFromImage(image, c.maximumSize, prepared, error, warning));
+    li::EnvironmentFrame<double> frame;
+    frame.up = c.up;
+    frame.right = c.right;
+    vtkDataArray* normals = s.input->GetPointData()->GetNormals();
+    for (vtkIdType i = 0; i < s.input->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      s.input->GetPoint(i, p);
+      const glm::dvec3 v = glm::normalize(glm::dvec3(0, 0, 5) - glm::dvec3(p[0], p[1], p[2]));
+      const glm::dvec3 n = glm::normalize(Tuple3(normals, i));
+      const glm::dvec3 e = li::SampleEnvironment(prepared, frame, li::Reflect(v, n));
+      EXPECT_TRUE(Near(Tuple3(color, i), e, 1e-6 * (1 + glm::length(e))))
+        << "point " << i << " up (" << c.up.x << ", " << c.up.y << ", " << c.up.z << ") size "
+        << c.maximumSize;
+    }
+    if (previous)
+    {
+      double change = 0;
+      for (vtkIdType i = 0; i < color->GetNumberOfTuples(); ++i)
+      {
+        change += glm::length(Tuple3(color, i) - Tuple3(previous, i));
+      }
+      EXPECT_GT(change, 1.0) << "the frame or size made no difference";
+    }
+    previous = color;
+  }
+}
+
+TEST(PhongShadingEnvironment, ReflectivityZeroReadsNoEnvironment)
+{
+  EnvironmentScene s;
+  const vtkSmartPointer<vtkFloatArray> reference = s.Run();
+  // An image that is not an environment, a cube map missing faces, and a
+  // degenerate frame: all ignored while Reflectivity is 0.
+  s.filter->SetEnvironmentData(
+    MakeEnvironmentImage<vtkFloatArray>(4, 2, 3, 5, [](vtkIdType, int) { return kNaN; }));
+  s.filter->SetEnvironmentTexture(CubeMapEnvironment(3, 2, [](int, int) { return 1.0; }));
+  s.filter->SetEnvironmentUp(0, 0, 0);
+  auto events = Watch(s.filter);
+  const vtkSmartPointer<vtkFloatArray> color = s.Run();
+  EXPECT_EQ(events->Errors + events->Warnings, 0) << events->Messages;
+  ASSERT_NE(color, nullptr);
+  ASSERT_EQ(color->GetNumberOfValues(), reference->GetNumberOfValues());
+  for (vtkIdType k = 0; k < color->GetNumberOfValues(); ++k)
+  {
+    ASSERT_EQ(color->GetValue(k), reference->GetValue(k)) << "value " << k;
+  }
+  EXPECT_TRUE(s.KeepsInputArrays());
+  // The same setting with a non-zero Reflectivity is refused (so the
+  // environment was indeed not read above).
+  s.filter->SetReflectivity(0.1, 0, 0);
+  EXPECT_EQ(s.Run(), nullptr);
+  EXPECT_EQ(events->Errors, 1);
+}
+
+TEST(PhongShadingEnvironment, BadEnvironmentsGiveErrorsNamingTheProblem)
+{
+  struct Case
+  {
+    const char* expect;
+    std::function<void(vtkPhongShading*, vtkRenderer*)> edit;
+  };
+  const std::vector<Case> cases = {
+    { "Invalid environment, no PhongColor computed: the environment image (input port 1): the "
+      "environment image is 3-D (4 x 2 x 3 points)",
+      [](vtkPhongShading* f, vtkRenderer*)
+      {
+        f->SetEnvironmentData(
+          MakeEnvironmentImage<vtkFloatArray>(4, 2, 3, 3, [](vtkIdType, int) { return 1.0; }));
+      } },
+    { "the environment image has no point scalars",
+      [](vtkPhongShading* f, vtkRenderer*)
+      {
+        vtkNew<vtkImageData> image;
+        image->SetDimensions(4, 2, 1);
+        f->SetEnvironmentData(image);
+      } },
+    { "scalars have 5 components",
+      [](vtkPhongShading* f, vtkRenderer*)
+      {
+        f->SetEnvironmentData(
+          MakeEnvironmentImage<vtkFloatArray>(4, 2, 1, 5, [](vtkIdType, int) { return 1.0; }));
+      } },
+    { "EnvironmentTexture: the environment texture is a cube map with 5 of its 6 input images",
+      [](vtkPhongShading* f, vtkRenderer*)
+      { f->SetEnvironmentTexture(CubeMapEnvironment(5, 2, [](int, int) { return 1.0; })); } },
+    { "faces must be square and of one size: face 4 is 4 x 4, face 0 2 x 2",
+      [](vtkPhongShading* f, vtkRenderer*)
+      {
+        f->SetEnvironmentTexture(CubeMapEnvironment(
+          6, 2, [](int, int) { return 1.0; }, 4, 4));
+      } },
+    { "EnvironmentUp (0, 0, 0) must be non-zero and EnvironmentRight (1, 0, 0) not parallel",
+      [](vtkPhongShading* f, vtkRenderer*)
+      {
+        f->SetEnvironmentData(ConstantEnvironment(1, 1, 1));
+        f->SetEnvironmentUp(0, 0, 0);
+      } },
+    { "the renderer's EnvironmentUp (0, 2, 0) must be non-zero and EnvironmentRight (0, -1, 0)",
+      [](vtkPhongShading* f, vtkRenderer* renderer)
+      {
+        vtkNew<vtkTexture> texture;
+        texture->SetInputData(ConstantEnvironment(1, 1, 1));
+        renderer->SetEnvironmentTexture(texture);
+        renderer->SetEnvironmentUp(0, 2, 0);
+        renderer->SetEnvironmentRight(0, -1, 0);
+        f->SetRenderer(renderer);
+      } },
+    { "Reflectivity must be finite and non-negative, got (0.5, -1, 0)",
+      [](vtkPhongShading* f, vtkRenderer*)
+      {
+        f->SetEnvironmentData(ConstantEnvironment(1, 1, 1));
+        f->SetReflectivity(0.5, -1, 0);
+      } },
+    { "Reflectivity must be finite and non-negative, got (nan, 0, 0)",
+      [](vtkPhongShading* f, vtkRenderer*)
+      {
+        f->SetEnvironmentData(ConstantEnvironment(1, 1, 1));
+        f->SetReflectivity(kNaN, 0, 0);
+      } },
+  };
+  for (const Case& c : cases)
+  {
+    EnvironmentScene s;
+    vtkNew<vtkRenderer> renderer; // outlives the filter's weak reference
+    s.filter->SetReflectivity(0.5, 0.5, 0.5);
+    c.edit(s.filter, renderer);
+    auto events = Watch(s.filter);
+    EXPECT_EQ(s.Run(), nullptr) << c.expect;
+    EXPECT_EQ(events->Errors, 1) << c.expect;
+    EXPECT_NE(events->LastMessage.find(c.expect), std::string::npos)
+      << "expected \"" << c.expect << "\" in \"" << events->LastMessage << "\"";
+    EXPECT_TRUE(s.KeepsInputArrays()) << c.expect;
+  }
+}
+
+TEST(PhongShadingEnvironment, WarningsForReplacedTexelsDownsamplingAndNoEnvironment)
+{
+  EnvironmentScene s;
+  const vtkSmartPointer<vtkFloatArray> reference = s.Run();
+  s.filter->SetReflectivity(1, 1, 1);
+  auto events = Watch(s.filter);
+  // No environment at all: a warning and no term.
+  const vtkSmartPointer<vtkFloatArray> none = s.Run();
+  EXPECT_EQ(events->Warnings, 1);
+  EXPECT_NE(events->LastMessage.find("Reflectivity is non-zero but there is no environment"),
+    std::string::npos)
+    << events->LastMessage;
+  EXPECT_TRUE(AddsKrE0(none, reference, glm::dvec3(1), glm::dvec3(0)));
+  // NaN texels in an image too large: both in one warning, the sum of the rest.
+  s.filter->SetEnvironmentData(MakeEnvironmentImage<vtkFloatArray>(
+    8, 4, 1, 3, [](vtkIdType t, int) { return t < 3 ? kNaN : 0.25; }));
+  s.filter->SetMaximumEnvironmentSize(1);
+  events = Watch(s.filter);
+  const vtkSmartPointer<vtkFloatArray> downsampled = s.Run();
+  ASSERT_NE(downsampled, nullptr);
+  EXPECT_EQ(events->Errors, 0) << events->Messages;
+  EXPECT_EQ(events->Warnings, 1) << events->Messages;
+  EXPECT_NE(events->LastMessage.find("the environment image (input port 1): 3 environment texels "
+                                     "were NaN or Inf and were replaced by 0; the environment "
+                                     "was downsampled from 8 x 4 to 1 x 1 texels (3 2x2 halvings) "
+                                     "to fit the size limit of 1"),
+    std::string::npos)
+    << events->LastMessage;
+  // 1 x 1: the mean of 29 texels of 0.25 and 3 of 0.
+  EXPECT_TRUE(AddsKrE0(downsampled, reference, glm::dvec3(1), glm::dvec3(0.25f * 29.0f / 32.0f)));
+  EXPECT_TRUE(s.KeepsInputArrays());
 }
