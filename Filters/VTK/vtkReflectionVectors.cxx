@@ -3,12 +3,14 @@
 #include "vtkLight.h"
 #include "vtkNew.h"
 
+#include "ArrayRecycler.h"
 #include "LightingInputs.h"
 
 #include "vtkCamera.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLightCollection.h"
@@ -104,6 +106,33 @@ OutT* RawPointer(vtkDataArray* a)
 {
   return a ? static_cast<OutT*>(a->GetVoidPointer(0)) : nullptr;
 }
+
+/// EnvironmentColor = E(r_v) at every point from the view reflections
+/// (3 per point), in chunks with abort checks.
+template<typename OutT>
+void EnvironmentKernel(vtkAlgorithm* self,
+  const OutT* viewReflection,
+  vtkIdType n,
+  const li::EnvironmentImage& image,
+  const li::EnvironmentFrame<double>& frame,
+  float* color,
+  double progress,
+  bool& aborted)
+{
+  auto body = [&](vtkIdType begin, vtkIdType end)
+  {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const OutT* r = viewReflection + 3 * i;
+      const glm::dvec3 e = li::SampleEnvironment(image, frame, glm::dvec3(r[0], r[1], r[2]));
+      for (int c = 0; c < 3; ++c)
+      {
+        color[3 * i + c] = static_cast<float>(e[c]);
+      }
+    }
+  };
+  aborted = !li::vtk::detail::ForChunks(self, n, progress, 0.0, body);
+}
 } // namespace
 
 int vtkReflectionVectors::RequestData(vtkInformation*,
@@ -134,8 +163,31 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     lights.push_back(kl);
     lightIndex.push_back(scene.indices[k]);
   }
+  li::EnvironmentFrame<double> frame;
+  const li::EnvironmentImage* environment = nullptr;
+  if (this->GenerateEnvironmentColor)
+  {
+    std::string error;
+    std::string warning;
+    if (!this->ResolveEnvironment(inputVector, environment, frame, error, warning))
+    {
+      return this->RefuseExecution(
+        execution, "Invalid environment, no EnvironmentColor computed: " + error);
+    }
+    if (!environment || environment->Empty())
+    {
+      return this->RefuseExecution(execution,
+        "GenerateEnvironmentColor is on but there is no environment (input port 1, "
+        "EnvironmentTexture or the Renderer's environment texture); nothing computed.");
+    }
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< warning);
+    }
+  }
   const bool anyLightArray = this->ComputeReflection || this->ComputeNdotL || this->ComputeRdotV;
-  if (!this->ComputeViewReflection && (!anyLightArray || lights.empty()))
+  if (!this->ComputeViewReflection && !this->GenerateEnvironmentColor &&
+    (!anyLightArray || lights.empty()))
   {
     vtkWarningMacro(
       "Nothing to compute: " << (anyLightArray ? "no light that is switched on and has a direction"
@@ -176,6 +228,27 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
       rdv[k] = make(this->ComputeRdotV, "RdotV" + suffix, 1);
     }
     vtkDataArray* view = make(this->ComputeViewReflection, "ViewReflection", 3);
+    // EnvironmentColor samples along the view reflections: computed into a
+    // scratch array (not output) when ViewReflection itself is not wanted.
+    vtkSmartPointer<vtkDataArray> scratchView;
+    vtkSmartPointer<vtkFloatArray> environmentColor;
+    if (this->GenerateEnvironmentColor)
+    {
+      if (!view)
+      {
+        scratchView = li::vtk::detail::ArrayRecycler::NewArray(
+          useDouble ? VTK_DOUBLE : VTK_FLOAT, "ViewReflection", 3, n);
+        view = scratchView;
+        if (!scratchView)
+        {
+          vtkErrorMacro(
+            "Cannot allocate the view reflections of EnvironmentColor (" << n << " points).");
+        }
+      }
+      environmentColor =
+        vtkFloatArray::SafeDownCast(this->NewOutputArray(VTK_FLOAT, "EnvironmentColor", 3, n));
+      allocated = allocated && view && environmentColor;
+    }
     vtkSmartPointer<vtkUnsignedCharArray> mask;
     if (this->ReportInvalid)
     {
@@ -212,6 +285,17 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
                 this, normals, points, n, lights, scene, o, base, scale, execution.aborted);
             });
         });
+      if (environmentColor && !execution.aborted)
+      {
+        EnvironmentKernel(this,
+          o.viewReflection,
+          n,
+          *environment,
+          frame,
+          environmentColor->GetPointer(0),
+          base + scale,
+          execution.aborted);
+      }
     };
     if (n > 0)
     {
@@ -232,6 +316,10 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
     {
       out->GetPointData()->AddArray(a);
     }
+    if (environmentColor)
+    {
+      out->GetPointData()->AddArray(environmentColor);
+    }
     if (mask)
     {
       out->GetPointData()->AddArray(mask);
@@ -240,8 +328,11 @@ int vtkReflectionVectors::RequestData(vtkInformation*,
   };
   return this->ExecuteDataSets(execution,
     process,
-    "have a zero or non-finite normal or non-finite coordinates; their reflection vectors and "
-    "cosines were set to 0");
+    this->GenerateEnvironmentColor
+      ? "have a zero or non-finite normal or non-finite coordinates; their reflection vectors, "
+        "cosines and environment colours were set to 0"
+      : "have a zero or non-finite normal or non-finite coordinates; their reflection vectors and "
+        "cosines were set to 0");
 }
 
 void vtkReflectionVectors::PrintSelf(ostream& os, vtkIndent indent)
@@ -251,5 +342,6 @@ void vtkReflectionVectors::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeNdotL: " << this->ComputeNdotL << "\n";
   os << indent << "ComputeRdotV: " << this->ComputeRdotV << "\n";
   os << indent << "ComputeViewReflection: " << this->ComputeViewReflection << "\n";
+  os << indent << "GenerateEnvironmentColor: " << this->GenerateEnvironmentColor << "\n";
   os << indent << "OutputPrecision: " << this->OutputPrecision << "\n";
 }

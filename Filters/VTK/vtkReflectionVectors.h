@@ -15,7 +15,16 @@
  *   from p to the eye (1 component),
  *
  * and, independent of the lights, `ViewReflection` = 2(v.n)n - v, the eye
- * vector reflected about n (the lookup direction of an environment map).
+ * vector reflected about n (the lookup direction of an environment map),
+ * and, with GenerateEnvironmentColor, `EnvironmentColor` = E(r_v), the
+ * environment's linear RGB radiance along r_v = ViewReflection
+ * (li::SampleEnvironment; float, 3 components): what a mirror would reflect
+ * at each point, the E of vtkPhongShading's term kr E(r_v). The environment
+ * is input port 1, EnvironmentTexture or the Renderer's environment texture,
+ * with EnvironmentUp and EnvironmentRight (see vtkLightingAlgorithm); with
+ * GenerateEnvironmentColor on and no environment, or an environment that is
+ * not one, the filter fails with an error (the output is the input).
+ * Points with an unusable normal get black.
  * i is the light's index in its vtkLightCollection, so switching a light off
  * removes its arrays without renaming the others. Ambient-only lights (black
  * diffuse and specular colours) have no direction and get no arrays. These
@@ -57,7 +66,7 @@
  * li::ReflectionVectors). Reports progress and honours AbortExecute.
  *
  * @sa li::ReflectionVectors vtkPhongShading li::vtk::ConvertLight vtkLight
- * vtkLightCollection
+ * vtkLightCollection li::SampleEnvironment vtkLightingAlgorithm
  */
 #ifndef vtkReflectionVectors_h
 #define vtkReflectionVectors_h
@@ -114,6 +123,18 @@ public:
 
   ///@{
   /**
+   * Produce `EnvironmentColor` = E(ViewReflection), float RGB, linear (not
+   * clamped): the environment seen in the mirror direction. Needs an
+   * environment (input port 1, EnvironmentTexture or the Renderer's).
+   * Default: false.
+   */
+  vtkSetMacro(GenerateEnvironmentColor, bool);
+  vtkGetMacro(GenerateEnvironmentColor, bool);
+  vtkBooleanMacro(GenerateEnvironmentColor, bool);
+  ///@}
+
+  ///@{
+  /**
    * Precision of the output arrays: vtkAlgorithm::SINGLE_PRECISION (float),
    * DOUBLE_PRECISION (double) or DEFAULT_PRECISION (that of the normals
    * array; float when it is neither float nor double). The computation is
@@ -131,10 +152,14 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// GenerateEnvironmentColor.
+  bool UsesEnvironment() override { return this->GenerateEnvironmentColor; }
+
   bool ComputeReflection = true;
   bool ComputeNdotL = true;
   bool ComputeRdotV = true;
   bool ComputeViewReflection = false;
+  bool GenerateEnvironmentColor = false;
   int OutputPrecision = DEFAULT_PRECISION;
 
 private:

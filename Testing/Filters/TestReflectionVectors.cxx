@@ -3,10 +3,14 @@
 // array options, invalid normals, invalid lights, composite input and SMP;
 // and the renderer -> actor -> mapper -> filter -> renderer cycle of both
 // lighting filters (vtkLightingAlgorithm).
+#include "EnvironmentImages.h"
 #include "FilterEvents.h"
 
 #include "vtkPhongShading.h"
 #include "vtkReflectionVectors.h"
+
+#include "EnvironmentInput.h"
+#include "li/Environment.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -556,4 +560,106 @@ TEST(LightingAlgorithm, TheRendererIsNotKeptAlive)
   vtkPointData* pd = Execute(filter, input)->GetPointData();
   EXPECT_EQ(pd->GetArray("Reflection_0"), nullptr) << "no renderer: no lights";
   EXPECT_EQ(events->Errors, 0);
+}
+
+TEST(ReflectionVectors, EnvironmentColorIsTheEnvironmentAlongViewReflection)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(20);
+  sphere->SetPhiResolution(10);
+  sphere->Update();
+  vtkSmartPointer<vtkPolyData> input = sphere->GetOutput();
+  // One bad normal, which must give black.
+  input->GetPointData()->GetNormals()->SetTuple3(3, 0, 0, 0);
+  const auto image = li::testing::MakeEnvironmentImage<vtkFloatArray>(12,
+    6,
+    1,
+    3,
+    [](vtkIdType t, int c) { return float(c == 0 ? t % 12 : (c == 1 ? t / 12 : 0.5)); });
+  for (int precision : { vtkAlgorithm::SINGLE_PRECISION, vtkAlgorithm::DOUBLE_PRECISION })
+  {
+    vtkNew<vtkReflectionVectors> filter;
+    filter->SetLights(Collection({ Distant(0, 0, 1) }));
+    filter->SetEyePosition(1, 2, 4);
+    filter->SetOutputPrecision(precision);
+    filter->ComputeViewReflectionOn();
+    filter->GenerateEnvironmentColorOn();
+    filter->SetEnvironmentData(image);
+    filter->SetEnvironmentUp(0, 0, 1);
+    filter->SetEnvironmentRight(0, 1, 0);
+    auto events = Watch(filter);
+    vtkDataSet* out = Execute(filter, input);
+    EXPECT_EQ(events->Errors, 0) << events->Messages;
+    vtkDataArray* view = out->GetPointData()->GetArray("ViewReflection");
+    vtkDataArray* color = out->GetPointData()->GetArray("EnvironmentColor");
+    ASSERT_NE(view, nullptr);
+    ASSERT_NE(color, nullptr);
+    EXPECT_EQ(color->GetDataType(), VTK_FLOAT);
+    EXPECT_EQ(color->GetNumberOfComponents(), 3);
+    EXPECT_NE(out->GetPointData()->GetArray("Reflection_0"), nullptr) << "light arrays kept";
+    EXPECT_NE(out->GetPointData()->GetNormals(), nullptr) << "input arrays kept";
+    li::EnvironmentImage prepared;
+    std::string error, warning;
+    ASSERT_TRUE(li::vtk::EnvironmentFromImage(image, 0, prepared, error, warning)) << error;
+    li::EnvironmentFrame<double> frame;
+    frame.up = glm::dvec3(0, 0, 1);
+    frame.right = glm::dvec3(0, 1, 0);
+    double spread = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      const glm::dvec3 e = li::SampleEnvironment(prepared, frame, Tuple3(view, i));
+      EXPECT_TRUE(li::testing::EqualsAsFloat(color, i, e))
+        << "point " << i << " precision " << precision;
+      spread += glm::length(e - glm::dvec3(5.5, 2.5, 0.5));
+    }
+    EXPECT_EQ(Tuple3(color, 3), glm::dvec3(0)) << "bad normal";
+    EXPECT_GT(spread, out->GetNumberOfPoints()) << "a constant colour would not test the lookup";
+    // Without ViewReflection in the output: the same colours, no such array.
+    vtkNew<vtkFloatArray> withView;
+    withView->DeepCopy(color);
+    filter->ComputeViewReflectionOff();
+    out = Execute(filter, input);
+    EXPECT_EQ(out->GetPointData()->GetArray("ViewReflection"), nullptr);
+    vtkDataArray* alone = out->GetPointData()->GetArray("EnvironmentColor");
+    ASSERT_NE(alone, nullptr);
+    for (vtkIdType k = 0; k < withView->GetNumberOfValues(); ++k)
+    {
+      ASSERT_EQ(alone->GetComponent(k / 3, int(k % 3)), withView->GetValue(k)) << "value " << k;
+    }
+  }
+}
+
+TEST(ReflectionVectors, EnvironmentColorWithoutAnEnvironmentIsAnError)
+{
+  vtkNew<vtkReflectionVectors> filter;
+  filter->SetLights(Collection({ Distant(0, 0, 1) }));
+  filter->GenerateEnvironmentColorOn();
+  auto events = Watch(filter);
+  auto input = MakePoints({ { 0, 0, 0 } }, { { 0, 0, 1 } });
+  vtkDataSet* out = Execute(filter, input);
+  EXPECT_EQ(events->Errors, 1);
+  EXPECT_NE(events->LastMessage.find("GenerateEnvironmentColor is on but there is no environment"),
+    std::string::npos)
+    << events->LastMessage;
+  EXPECT_EQ(out->GetPointData()->GetArray("EnvironmentColor"), nullptr);
+  EXPECT_EQ(out->GetPointData()->GetArray("Reflection_0"), nullptr);
+  EXPECT_NE(out->GetPointData()->GetNormals(), nullptr);
+  // A bad environment: the error names it.
+  filter->SetEnvironmentData(li::testing::MakeEnvironmentImage<vtkFloatArray>(
+    2, 2, 2, 3, [](vtkIdType, int) { return 1.0; }));
+  events = Watch(filter);
+  out = Execute(filter, input);
+  EXPECT_EQ(events->Errors, 1);
+  EXPECT_NE(events->LastMessage.find("Invalid environment, no EnvironmentColor computed: the "
+                                     "environment image (input port 1): the environment image is "
+                                     "3-D (2 x 2 x 2 points)"),
+    std::string::npos)
+    << events->LastMessage;
+  EXPECT_NE(out->GetPointData()->GetNormals(), nullptr);
+  // Off: the environment is not read, whatever it is.
+  filter->GenerateEnvironmentColorOff();
+  events = Watch(filter);
+  out = Execute(filter, input);
+  EXPECT_EQ(events->Errors + events->Warnings, 0) << events->Messages;
+  EXPECT_NE(out->GetPointData()->GetArray("Reflection_0"), nullptr);
 }
