@@ -63,6 +63,43 @@
         <Documentation>Write a re-execution (a light or the camera moved) into the memory of the arrays of an earlier one once nothing else holds them, instead of allocating new ones: no allocation or page faults. Arrays still in use downstream are never written. Keeps at most the arrays of the last two executions. Default: on.</Documentation>
       </IntVectorProperty>
 '>
+<!ENTITY LightingEnvironment '
+      <InputProperty command="SetInputConnection" port_index="1" name="Environment" label="Environment">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional: the environment E, an equirectangular (latitude-longitude)
+          2-D image, e.g. an EXR or HDR read as image data, or a .vti. Its
+          active point scalars are the texels: 8-bit (unsigned char) values
+          are sRGB-encoded and decoded to linear, float and double values are
+          linear radiance, other unsigned integers are normalized to [0, 1];
+          1 or 2 components are grey (the second, alpha, ignored), 4 are RGBA
+          (alpha ignored). NaN and Inf texels count as 0 (with a warning).
+          Row 0 is straight down, the centre column is Environment East, the
+          top row Environment North; longitude wraps, the poles are clamped,
+          bilinear between texel centres. A 3-D image, no scalars or more than
+          4 components is an error. Default: none.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <DoubleVectorProperty command="SetEnvironmentUp" default_values="0 1 0" name="EnvironmentUp" label="Environment North" number_of_elements="3">
+        <Documentation>The environment&#39;s up direction (the top row of the image), as the view&#39;s Environment North. Must be non-zero. Default: (0, 1, 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetEnvironmentRight" default_values="1 0 0" name="EnvironmentRight" label="Environment East" number_of_elements="3">
+        <Documentation>The environment&#39;s east direction (the centre column of the image), as the view&#39;s Environment East; its component along Environment North is removed, so it must not be parallel to it. Default: (1, 0, 0).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetMaximumEnvironmentSize" default_values="0" name="MaximumEnvironmentSize" label="Maximum Environment Size" number_of_elements="1" panel_visibility="advanced">
+        <IntRangeDomain min="0" name="range" />
+        <Documentation>Largest width and height of the environment: a larger image is halved (2x2 average) until it fits, with a warning. Set it to the GPU&#39;s texture limit to sample the texels the Phong Surface samples. 0: no limit. Default: 0.</Documentation>
+      </IntVectorProperty>
+'>
 ]>
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
@@ -232,7 +269,8 @@
         reflected vector Reflection_i = 2(l.n)n - l at every point (l points
         from the point to a point or spot light, towards a distant light), and
         the signed cosines NdotL_i = n.l and RdotV_i = r.v with v towards the
-        eye; optionally ViewReflection, the eye vector reflected about n. Zero
+        eye; optionally ViewReflection, the eye vector reflected about n, and
+        EnvironmentColor, the Environment input&#39;s radiance along it. Zero
         or NaN normals give zero vectors and are counted in a warning.
       </Documentation>
       &LightingInputs;
@@ -252,6 +290,11 @@
         <BooleanDomain name="bool" />
         <Documentation>Add ViewReflection = 2(v.n)n - v. Default: off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetGenerateEnvironmentColor" default_values="0" name="GenerateEnvironmentColor" label="Generate Environment Color" number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Add EnvironmentColor = E(ViewReflection), the environment&#39;s linear RGB radiance (float, not clamped) that a mirror reflects at each point: what Phong Shading&#39;s term Reflectivity x E adds. Needs the Environment input (an error without it). Default: off.</Documentation>
+      </IntVectorProperty>
+      &LightingEnvironment;
       &LightingReportInvalid;
       <IntVectorProperty command="SetOutputPrecision" default_values="2" name="OutputPrecision" label="Output Precision" number_of_elements="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -273,8 +316,12 @@
         long_help="The lecture's Phong model per point: global ambient, per-light ambient, diffuse and specular colours, attenuation, spot cone and exponent, clamped to [0, 1].">
         Phong Shading (CPU) writes PhongColor, the colour of the lecture's model
         at each point: I = ka G + sum ka La + sum att spot (kd Ld max(0, n.l) +
-        ks Ls max(0, r.v)^alpha), per channel, clamped to [0, 1] unless Clamp
-        is off. It is the exact twin of the Phong Surface representation.
+        ks Ls max(0, r.v)^alpha) + kr E(r_v), per channel, clamped to [0, 1]
+        unless Clamp is off. The last term, the mirror reflection of the
+        surroundings, adds Reflectivity kr times the Environment input&#39;s
+        radiance E along the reflected view vector r_v = 2(n.v)n - v; it is
+        0 while Reflectivity is 0. It is the exact twin of the Phong Surface
+        representation.
       </Documentation>
       &LightingInputs;
       <DoubleVectorProperty command="SetAmbient" default_values="0" name="Ambient" number_of_elements="1">
@@ -304,6 +351,11 @@
       <DoubleVectorProperty command="SetShininessOverride" default_values="10" name="Shininess" number_of_elements="1">
         <Documentation>Shininess alpha, unbounded (negative: the material's Specular Power, 1). Default: 10.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetReflectivity" default_values="0 0 0" name="Reflectivity" label="Reflectivity" number_of_elements="3">
+        <DoubleRangeDomain min="0 0 0" max="1 1 1" name="range" />
+        <Documentation>kr per channel: the fraction of the Environment&#39;s radiance E(r_v) mirrored by the surface, added as kr E(r_v) before the clamp. Finite and &gt;= 0. With 0 the environment is not read. Without an Environment input the term is 0 (with a warning). Default: black (no reflection).</Documentation>
+      </DoubleVectorProperty>
+      &LightingEnvironment;
       <DoubleVectorProperty command="SetGlobalAmbient" default_values="0 0 0" name="GlobalAmbient" label="Global Ambient" number_of_elements="3">
         <DoubleRangeDomain min="0 0 0" max="1 1 1" name="range" />
         <Documentation>The global ambient light G. Default: black.</Documentation>

@@ -1,5 +1,6 @@
 # pvbatch TestPluginFilters.py: Surface Normals, Reflection Vectors and Phong
-# Shading (CPU) through paraview.simple, checked against analytic answers.
+# Shading (CPU), with its environment term, through paraview.simple, checked
+# against analytic answers.
 import math
 import os
 import sys
@@ -107,6 +108,66 @@ shading.UpdatePipeline()
 ambient = numpy.array(fetch(shading).PointData["PhongColor"], dtype=numpy.float64) - color
 check(numpy.abs(ambient - numpy.array([0.15, 0.1, 0.1])[None, :]).max() < 1e-6,
       "ambient = ka (G + La) = 0.5 ((0.1,0,0) + 0.2)")
+
+# --- The environment term kr E(r_v): a constant environment E0 -------------
+# A 4x2 float image of one colour, written as .vti and read back by
+# XMLImageDataReader, is the Environment input: PhongColor gains exactly
+# kr E0 (bilinear interpolation of equal texels is exact), and Reflection
+# Vectors' EnvironmentColor is E0 at every point.
+import shutil  # noqa: E402
+import tempfile  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter  # noqa: E402
+from vtkmodules.util.numpy_support import numpy_to_vtk  # noqa: E402
+
+e0 = numpy.array([0.25, 0.5, 0.125])
+kr = numpy.array([0.5, 1.0, 0.25])
+image = vtkImageData()
+image.SetDimensions(4, 2, 1)
+texels = numpy_to_vtk(numpy.tile(e0.astype(numpy.float32), (8, 1)), deep=1)
+texels.SetName("Radiance")
+image.GetPointData().SetScalars(texels)
+folder = tempfile.mkdtemp()
+path = os.path.join(folder, "constant_environment.vti")
+writer = vtkXMLImageDataWriter()
+writer.SetFileName(path)
+writer.SetInputData(image)
+check(writer.Write() == 1, "the constant environment was written")
+environment = XMLImageDataReader(FileName=[path])
+shading.Clamp = 0
+shading.UpdatePipeline()
+phong = numpy.array(fetch(shading).PointData["PhongColor"], dtype=numpy.float64)
+shading.Environment = environment
+shading.UpdatePipeline()
+unchanged = numpy.array(fetch(shading).PointData["PhongColor"], dtype=numpy.float64)
+check(numpy.array_equal(unchanged, phong), "with Reflectivity 0 the Environment changes nothing")
+shading.Reflectivity = list(kr)
+shading.UpdatePipeline()
+mirrored = fetch(shading)
+term = numpy.array(mirrored.PointData["PhongColor"], dtype=numpy.float64) - phong
+check(numpy.abs(term - kr[None, :] * e0[None, :]).max() < 1e-6,
+      "PhongColor = Phong + kr E0 (max error %.3g)" % numpy.abs(term - kr * e0).max())
+check("Normals" in mirrored.PointData.keys(), "input arrays are kept with the environment")
+shading.Clamp = 1
+shading.UpdatePipeline()
+clamped = numpy.array(fetch(shading).PointData["PhongColor"], dtype=numpy.float64)
+check(numpy.abs(clamped - numpy.clip(phong + kr * e0, 0, 1)).max() < 1e-6,
+      "with Clamp, clamp(Phong + kr E0)")
+# paraview.simple first connects a new filter to the active source (here the
+# environment reader, whose 3-component Radiance would then become the
+# default Normals selection) before applying Input=flat: make flat active.
+SetActiveSource(flat)
+mirror = ReflectionVectors(Input=flat, Lights=[light], Environment=environment)
+check(mirror.Normals[1] == "Normals", "the Normals selection is the input's normals")
+mirror.EyePosition = [0.0, 0.0, 100.0]
+mirror.GenerateEnvironmentColor = 1
+mirror.UpdatePipeline()
+seen = numpy.array(fetch(mirror).PointData["EnvironmentColor"], dtype=numpy.float64)
+check(numpy.abs(seen - e0[None, :]).max() == 0.0, "EnvironmentColor = E0 at every point")
+Delete(mirror)
+Delete(shading)
+Delete(environment)
+shutil.rmtree(folder)
 
 del view
 finish()
