@@ -708,3 +708,37 @@ TEST(Environment, MirrorSphereHorizonWhereTheModelPredicts)
     EXPECT_GT(crossings, 12) << "beta " << beta;
   }
 }
+
+TEST(Environment, FloatAgreesWithDouble)
+{
+  // The GLSL twin computes in float: the float instantiation stays within
+  // float rounding of the double one (away from the seam, where a rounding
+  // can pick the other side of the wrap, which is continuous anyway).
+  const li::EnvironmentImage smooth = MakeImage(li::EnvironmentLayout::Equirectangular,
+    64,
+    32,
+    1,
+    [](int, int i, int j) { return dvec3(std::sin(0.2 * i) + 1.5, 0.05 * j, 0.5); });
+  const li::EnvironmentImage cube = MakeImage(li::EnvironmentLayout::CubeMap,
+    16,
+    16,
+    6,
+    [](int f, int i, int j) { return dvec3(f + 0.1 * i, 0.2 * j, 1.0); });
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const Frame frame = MakeFrame(dvec3(0.1, 1, 0.2), dvec3(1, 0, 0.3));
+  li::EnvironmentFrame<float> frameF;
+  frameF.up = glm::vec3(0.1f, 1.0f, 0.2f);
+  frameF.right = glm::vec3(1.0f, 0.0f, 0.3f);
+  for (const li::EnvironmentImage* image : { &smooth, &cube })
+  {
+    for (int k = 0; k < 500; ++k)
+    {
+      const glm::vec3 d(float(uniform(rng)), float(uniform(rng)), float(uniform(rng)));
+      const dvec3 reference = Sample(*image, frame, dvec3(d.x, d.y, d.z));
+      const glm::vec3 f = li::SampleEnvironment(*image, frameF, d);
+      EXPECT_TRUE(Near(dvec3(f.x, f.y, f.z), reference, 2e-4 * (1.0 + li::MaxAbs(reference))))
+        << "direction " << k << " faces " << image->faces;
+    }
+  }
+}

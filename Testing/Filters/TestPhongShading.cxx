@@ -1007,3 +1007,26 @@ TEST(PhongShadingEnvironment, WarningsForReplacedTexelsDownsamplingAndNoEnvironm
   EXPECT_TRUE(AddsKrE0(downsampled, reference, glm::dvec3(1), glm::dvec3(0.25f * 29.0f / 32.0f)));
   EXPECT_TRUE(s.KeepsInputArrays());
 }
+
+TEST(PhongShadingEnvironment, AChangedEnvironmentTextureReExecutes)
+{
+  // Nothing but the texture's image changes: the filter's MTime includes it
+  // (while Reflectivity is non-zero), so Update() runs again.
+  EnvironmentScene s;
+  auto image = ConstantEnvironment(0.5f, 0.5f, 0.5f);
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(image);
+  s.filter->SetEnvironmentTexture(texture);
+  s.filter->SetReflectivity(1, 1, 1);
+  s.filter->Update();
+  const double before = Out(s.filter)->GetPointData()->GetArray("PhongColor")->GetComponent(0, 0);
+  vtkDataArray* texels = image->GetPointData()->GetScalars();
+  for (vtkIdType t = 0; t < texels->GetNumberOfTuples(); ++t)
+  {
+    texels->SetComponent(t, 0, 1.5);
+  }
+  texels->Modified();
+  s.filter->Update();
+  const double after = Out(s.filter)->GetPointData()->GetArray("PhongColor")->GetComponent(0, 0);
+  EXPECT_NEAR(after - before, 1.0, 1e-6) << "red gains (1.5 - 0.5) kr";
+}
