@@ -7,11 +7,14 @@ set(classes
 
 set(shader_files
   glsl/PhongTerms.glsl
-  glsl/PhongLights.glsl)
+  glsl/PhongLights.glsl
+  glsl/Environment.glsl)
 
 set(sources
+  PhongEnvironment.cxx
   PhongShaderGenerator.cxx)
 set(private_headers
+  PhongEnvironment.h
   PhongMapperSettings.h
   PhongShaderGenerator.h)
 

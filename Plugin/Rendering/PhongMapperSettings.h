@@ -51,6 +51,12 @@ inline void PrintPhongSettings(std::ostream& os,
      << s.GlobalAmbient.z << ")\n"
      << indent << "Specialization: " << s.Specialize << "\n"
      << indent << "MaximumNumberOfLights: " << s.MaximumNumberOfLights << "\n"
+     << indent << "Reflectivity: (" << s.Reflectivity.x << ", " << s.Reflectivity.y << ", "
+     << s.Reflectivity.z << ")\n"
+     << indent << "EnvironmentTexture: " << s.EnvironmentTexture.Get() << "\n"
+     << indent << "MaximumEnvironmentSize: " << s.MaximumEnvironmentSize << "\n"
+     << indent << "EnvironmentTextureSize: " << statistics.EnvironmentTextureSize[0] << " x "
+     << statistics.EnvironmentTextureSize[1] << "\n"
      << indent << "ShaderRebuildCount: " << statistics.RebuildCount << "\n";
 }
 
@@ -64,8 +70,10 @@ inline void PrintPhongSettings(std::ostream& os,
  * `Core->Settings`). Setters of what decides the generated code
  * (SpecularModel, Interpolation, Clamp, Specialization,
  * MaximumNumberOfLights) call Modified() when the value changes; value
- * setters (Shininess, UseGlobalAmbient, GlobalAmbient), which only set
- * uniforms, never do, so they rebuild neither shaders nor buffers.
+ * setters (Shininess, UseGlobalAmbient, GlobalAmbient, Reflectivity), which
+ * only set uniforms, never do, so they rebuild neither shaders nor buffers.
+ * EnvironmentTexture and MaximumEnvironmentSize call Modified() when they
+ * change (the environment is prepared again).
  */
 #define LI_DEFINE_PHONG_MAPPER_SETTINGS(Class, settings, statistics)                               \
   void Class::SetShininess(double shininess)                                                       \
@@ -150,6 +158,44 @@ inline void PrintPhongSettings(std::ostream& os,
   int Class::GetMaximumNumberOfLights() const                                                      \
   {                                                                                                \
     return (*this->settings).MaximumNumberOfLights;                                                \
+  }                                                                                                \
+  void Class::SetReflectivity(double r, double g, double b)                                        \
+  {                                                                                                \
+    (*this->settings).Reflectivity = glm::dvec3(r, g, b);                                          \
+  }                                                                                                \
+  void Class::GetReflectivity(double rgb[3]) const                                                 \
+  {                                                                                                \
+    rgb[0] = (*this->settings).Reflectivity.x;                                                     \
+    rgb[1] = (*this->settings).Reflectivity.y;                                                     \
+    rgb[2] = (*this->settings).Reflectivity.z;                                                     \
+  }                                                                                                \
+  void Class::SetEnvironmentTexture(vtkTexture* texture)                                           \
+  {                                                                                                \
+    if ((*this->settings).EnvironmentTexture != texture)                                           \
+    {                                                                                              \
+      (*this->settings).EnvironmentTexture = texture;                                              \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  vtkTexture* Class::GetEnvironmentTexture() const                                                 \
+  {                                                                                                \
+    return (*this->settings).EnvironmentTexture;                                                   \
+  }                                                                                                \
+  void Class::SetMaximumEnvironmentSize(int size)                                                  \
+  {                                                                                                \
+    if (li::vtk::ChangeSetting((*this->settings).MaximumEnvironmentSize, std::max(0, size)))       \
+    {                                                                                              \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  int Class::GetMaximumEnvironmentSize() const                                                     \
+  {                                                                                                \
+    return (*this->settings).MaximumEnvironmentSize;                                               \
+  }                                                                                                \
+  void Class::GetEnvironmentTextureSize(int size[2]) const                                         \
+  {                                                                                                \
+    size[0] = (*this->statistics).EnvironmentTextureSize[0];                                       \
+    size[1] = (*this->statistics).EnvironmentTextureSize[1];                                       \
   }                                                                                                \
   int Class::GetLightLimit() const                                                                 \
   {                                                                                                \

@@ -2,6 +2,7 @@
 #include "PhongShaderGenerator.h"
 
 #include "CompositeLeaves.h"
+#include "EnvironmentGLSL.h"
 #include "PhongLightsGLSL.h"
 #include "PhongMapping.h"
 #include "PhongTermsGLSL.h"
@@ -15,6 +16,7 @@
 #include "vtkInformation.h"
 #include "vtkLightingMapPass.h"
 #include "vtkMatrix4x4.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -24,6 +26,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -41,7 +44,7 @@ const std::map<std::string, std::string>& Sections()
   {
     std::map<std::string, std::string> result;
     const std::string marker = "//LI::Section ";
-    for (const char* file : { PhongTermsGLSL, PhongLightsGLSL })
+    for (const char* file : { PhongTermsGLSL, PhongLightsGLSL, EnvironmentGLSL })
     {
       const std::string text = file;
       std::size_t start = text.find(marker);
@@ -198,6 +201,45 @@ bool HasDirectLights(const PhongSignature& s)
   return s.HaveNormals && (!s.Specialize || s.Distant + s.Point + s.Spot > 0);
 }
 
+bool HasEnvironment(const PhongSignature& s)
+{
+  return s.Environment != EnvironmentKind::None;
+}
+
+/// The shader needs n, v and the eye vector: direct lights or the environment.
+bool NeedsGeometry(const PhongSignature& s)
+{
+  return HasDirectLights(s) || HasEnvironment(s);
+}
+
+/// LightFunctions holds Reflect already (the Phong specular term).
+bool LightsHaveReflect(const PhongSignature& s)
+{
+  return HasDirectLights(s) && (!s.Specialize || s.Specular) && s.Model == li::SpecularModel::Phong;
+}
+
+/// The environment's functions for `s` (none without the term).
+std::string EnvironmentFunctions(const PhongSignature& s)
+{
+  if (!HasEnvironment(s))
+  {
+    return {};
+  }
+  std::string code = LightsHaveReflect(s) ? std::string() : Section("Reflect");
+  code += Section("EnvironmentDirection");
+  const bool cube = s.Environment == EnvironmentKind::CubeMap;
+  code += Section(cube ? "CubeMapCoordinates" : "EquirectangularCoordinates") +
+    Section("BilinearLookup") + Section(cube ? "CubeMapLookup" : "EquirectangularLookup") +
+    Section("SampleEnvironment");
+  return code;
+}
+
+/// E(r_v) for the normal `n` (r_v = Reflect(v, n)), into `target`.
+std::string EnvironmentCall(const std::string& n, const std::string& target)
+{
+  return "  " + target + " = SampleEnvironment(Reflect(li_v, " + n + "));\n";
+}
+
 /// Calls of the per-type loops, summing into `diffuse` and `specular`.
 std::string LightCalls(const PhongSignature& s,
   const std::string& n,
@@ -312,7 +354,7 @@ bool PhongSignature::operator==(const PhongSignature& o) const
     this->VtkColors == o.VtkColors && this->HaveNormals == o.HaveNormals &&
     this->Distant == o.Distant && this->Point == o.Point && this->Spot == o.Spot &&
     this->Attenuation == o.Attenuation && this->Specular == o.Specular && this->Model == o.Model &&
-    this->Clamp == o.Clamp && this->MaxLights == o.MaxLights;
+    this->Clamp == o.Clamp && this->MaxLights == o.MaxLights && this->Environment == o.Environment;
 }
 
 int PhongShaderGenerator::LightLimit(bool perVertex)
@@ -345,7 +387,10 @@ std::string PhongSignature::ToString() const
             ? (this->Model == li::SpecularModel::Phong ? " specular=phong" : " specular=blinn")
             : "")
      << (this->Clamp ? " clamp" : "") << (this->VtkColors ? " vtk-colors" : "")
-     << (this->HaveNormals ? "" : " no-normals");
+     << (this->HaveNormals ? "" : " no-normals")
+     << (this->Environment != EnvironmentKind::None
+            ? std::string(" environment=") + li::vtk::ToString(this->Environment)
+            : std::string());
   return os.str();
 }
 
@@ -356,7 +401,8 @@ PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
   bool haveNormals,
   bool perVertexPossible,
   bool vtkColors,
-  std::string& error)
+  std::string& error,
+  PhongEnvironment::Messages& environmentMessages)
 {
   PhongSignature s;
   s.Lit = lit;
@@ -452,7 +498,41 @@ PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
       " lights beyond the maximum of " + std::to_string(s.MaxLights) + " ignored";
   }
   s.Specular = anySpecularLight && li::MaxAbs(this->Material.ks) > 0.0;
-  s.PerVertex = settings.PerVertex && perVertexPossible && !this->Lights.empty();
+
+  // The mirror-reflection term: prepared only when it is on.
+  this->Reflectivity = settings.Reflectivity;
+  if (!IsFinite(this->Reflectivity) ||
+    std::min({ this->Reflectivity.x, this->Reflectivity.y, this->Reflectivity.z }) < 0.0)
+  {
+    error += std::string(error.empty() ? "" : "; ") +
+      "Reflectivity must be finite and non-negative; the reflection is off";
+    this->Reflectivity = glm::dvec3(0.0);
+  }
+  if (haveNormals && li::MaxAbs(this->Reflectivity) > 0.0)
+  {
+    vtkTexture* texture = renderer->GetEnvironmentTexture() ? renderer->GetEnvironmentTexture()
+                                                            : settings.EnvironmentTexture.Get();
+    s.Environment = this->Environment.Update(texture,
+      vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()),
+      settings.MaximumEnvironmentSize,
+      environmentMessages);
+  }
+  if (s.Environment != EnvironmentKind::None)
+  {
+    li::EnvironmentFrame<double> frame;
+    std::string why;
+    if (RendererEnvironmentFrame(renderer, frame, why))
+    {
+      li::vtk::EnvironmentBasis(frame, &view->Element[0][0], this->EnvironmentBasis);
+    }
+    else
+    {
+      error += std::string(error.empty() ? "" : "; ") + "the reflection is off: " + why;
+      s.Environment = EnvironmentKind::None;
+    }
+  }
+  s.PerVertex = settings.PerVertex && perVertexPossible &&
+    (!this->Lights.empty() || s.Environment != EnvironmentKind::None);
   if (!s.Specialize)
   {
     // One shader for every scene: only the settings are part of the signature.
@@ -466,7 +546,8 @@ PhongSignature PhongShaderGenerator::UpdateScene(vtkRenderer* renderer,
 std::string PhongShaderGenerator::UniformDeclarations(const PhongSignature& s, bool vertexStage)
 {
   std::ostringstream os;
-  const bool lightsHere = HasDirectLights(s) && (vertexStage == s.PerVertex);
+  const bool geometryHere = NeedsGeometry(s) && (vertexStage == s.PerVertex);
+  const bool lightsHere = HasDirectLights(s) && geometryHere;
   const bool all = !s.Specialize;
   if (!vertexStage)
   {
@@ -483,12 +564,26 @@ std::string PhongShaderGenerator::UniformDeclarations(const PhongSignature& s, b
         os << "uniform vec3 li_ks;\n";
       }
     }
+    if (HasEnvironment(s))
+    {
+      os << "uniform vec3 li_kr; // reflectivity of the kr E(r_v) term\n";
+    }
+  }
+  if (!geometryHere)
+  {
+    return os.str();
+  }
+  os << "uniform int li_cameraParallel;\n";
+  if (HasEnvironment(s))
+  {
+    os << "uniform mat3 li_environmentBasis; // columns: right x up, up, right (view)\n"
+       << "uniform ivec2 li_environmentSize; // of the image, or of one face\n"
+       << "uniform sampler2D li_environment; // RGB32F texels, texelFetch only\n";
   }
   if (!lightsHere)
   {
     return os.str();
   }
-  os << "uniform int li_cameraParallel;\n";
   if (s.Specular)
   {
     os << "uniform float li_shininess;\n";
@@ -546,6 +641,8 @@ void PhongShaderGenerator::ReplaceShaderLight(std::map<vtkShader::Type, vtkShade
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   const bool direct = HasDirectLights(s);
+  const bool environment = HasEnvironment(s);
+  const bool geometry = NeedsGeometry(s);
 
   std::ostringstream fsDec;
   fsDec << "// LocalIllumination Phong lighting: " << s.ToString() << "\n"
@@ -554,15 +651,19 @@ void PhongShaderGenerator::ReplaceShaderLight(std::map<vtkShader::Type, vtkShade
   {
     fsDec << Section("Saturate");
   }
-  if (direct)
+  if (geometry)
   {
     fsDec << Section("SafeNormalize");
   }
 
+  // I = ambient + kd diffuseSum + ks specularSum + kr E, then the clamp.
   std::ostringstream fsImpl;
   const std::string ambient = s.VtkColors ? "ambientColor * li_ambientLight" : "li_ambient";
   const std::string kd = s.VtkColors ? "diffuseColor" : "li_kd";
-  if (!direct)
+  const std::string sum = ambient + (direct ? " + " + kd + " * li_diffuseSum" : "") +
+    (direct && s.Specular ? " + li_ks * li_specularSum" : "") +
+    (environment ? " + li_kr * li_environmentColor" : "");
+  if (!geometry)
   {
     fsImpl << "  vec3 li_color = " << ambient << ";\n";
   }
@@ -572,56 +673,75 @@ void PhongShaderGenerator::ReplaceShaderLight(std::map<vtkShader::Type, vtkShade
     std::ostringstream vsDec;
     vsDec << "//VTK::Light::Dec\n"
           << "// LocalIllumination Phong lighting, per vertex: " << s.ToString() << "\n"
-          << UniformDeclarations(s, true) << Section("SafeNormalize") << LightFunctions(s)
-          << "out vec3 li_diffuseFront;\nout vec3 li_diffuseBack;\n";
-    if (s.Specular)
+          << UniformDeclarations(s, true) << Section("SafeNormalize")
+          << (direct ? LightFunctions(s) : std::string()) << EnvironmentFunctions(s);
+    std::vector<std::string> outputs;
+    if (direct)
     {
-      vsDec << "out vec3 li_specularFront;\nout vec3 li_specularBack;\n";
+      outputs.push_back("li_diffuse");
+    }
+    if (direct && s.Specular)
+    {
+      outputs.push_back("li_specular");
+    }
+    if (environment)
+    {
+      outputs.push_back("li_environment");
     }
     std::ostringstream vsImpl;
     vsImpl << "  vec3 li_p = vertexVCVSOutput.xyz;\n"
            << "  vec3 li_n = SafeNormalize(normalVCVSOutput);\n"
-           << EyeVector("li_p") << "  li_diffuseFront = vec3(0.0);\n"
-           << "  li_diffuseBack = vec3(0.0);\n";
-    if (s.Specular)
+           << EyeVector("li_p");
+    for (const std::string& output : outputs)
     {
-      vsImpl << "  li_specularFront = vec3(0.0);\n  li_specularBack = vec3(0.0);\n"
-             << LightCalls(s, "li_n", "li_diffuseFront", "li_specularFront")
-             << LightCalls(s, "-li_n", "li_diffuseBack", "li_specularBack");
+      vsDec << "out vec3 " << output << "Front;\nout vec3 " << output << "Back;\n";
+      fsDec << "in vec3 " << output << "Front;\nin vec3 " << output << "Back;\n";
+      fsImpl << "  vec3 " << output << (output == "li_environment" ? "Color" : "Sum")
+             << " = gl_FrontFacing ? " << output << "Front : " << output << "Back;\n";
     }
-    else
+    if (direct)
     {
-      vsImpl << "  vec3 li_unused = vec3(0.0);\n"
-             << LightCalls(s, "li_n", "li_diffuseFront", "li_unused")
-             << LightCalls(s, "-li_n", "li_diffuseBack", "li_unused");
+      vsImpl << "  li_diffuseFront = vec3(0.0);\n  li_diffuseBack = vec3(0.0);\n";
+      if (s.Specular)
+      {
+        vsImpl << "  li_specularFront = vec3(0.0);\n  li_specularBack = vec3(0.0);\n"
+               << LightCalls(s, "li_n", "li_diffuseFront", "li_specularFront")
+               << LightCalls(s, "-li_n", "li_diffuseBack", "li_specularBack");
+      }
+      else
+      {
+        vsImpl << "  vec3 li_unused = vec3(0.0);\n"
+               << LightCalls(s, "li_n", "li_diffuseFront", "li_unused")
+               << LightCalls(s, "-li_n", "li_diffuseBack", "li_unused");
+      }
+    }
+    if (environment)
+    {
+      vsImpl << EnvironmentCall("li_n", "li_environmentFront")
+             << EnvironmentCall("-li_n", "li_environmentBack");
     }
     vsImpl << "  //VTK::Light::Impl\n";
     vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec", vsDec.str(), false);
     vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl", vsImpl.str(), false);
-
-    fsDec << "in vec3 li_diffuseFront;\nin vec3 li_diffuseBack;\n";
-    if (s.Specular)
-    {
-      fsDec << "in vec3 li_specularFront;\nin vec3 li_specularBack;\n";
-    }
-    fsImpl << "  vec3 li_diffuseSum = gl_FrontFacing ? li_diffuseFront : li_diffuseBack;\n";
-    if (s.Specular)
-    {
-      fsImpl << "  vec3 li_specularSum = gl_FrontFacing ? li_specularFront : li_specularBack;\n";
-    }
-    fsImpl << "  vec3 li_color = " << ambient << " + " << kd << " * li_diffuseSum"
-           << (s.Specular ? " + li_ks * li_specularSum" : "") << ";\n";
+    fsImpl << "  vec3 li_color = " << sum << ";\n";
   }
   else
   {
-    fsDec << LightFunctions(s);
+    fsDec << (direct ? LightFunctions(s) : std::string()) << EnvironmentFunctions(s);
     fsImpl << "  vec3 li_p = vertexVC.xyz;\n"
            << "  vec3 li_n = normalVCVSOutput; // unit, or zero (SafeNormalize)\n"
-           << EyeVector("li_p") << "  vec3 li_diffuseSum = vec3(0.0);\n"
-           << "  vec3 li_specularSum = vec3(0.0);\n"
-           << LightCalls(s, "li_n", "li_diffuseSum", "li_specularSum")
-           << "  vec3 li_color = " << ambient << " + " << kd << " * li_diffuseSum"
-           << (s.Specular ? " + li_ks * li_specularSum" : "") << ";\n";
+           << EyeVector("li_p");
+    if (direct)
+    {
+      fsImpl << "  vec3 li_diffuseSum = vec3(0.0);\n"
+             << "  vec3 li_specularSum = vec3(0.0);\n"
+             << LightCalls(s, "li_n", "li_diffuseSum", "li_specularSum");
+    }
+    if (environment)
+    {
+      fsImpl << "  vec3 li_environmentColor;\n" << EnvironmentCall("li_n", "li_environmentColor");
+    }
+    fsImpl << "  vec3 li_color = " << sum << ";\n";
   }
   if (s.Clamp)
   {
@@ -631,7 +751,7 @@ void PhongShaderGenerator::ReplaceShaderLight(std::map<vtkShader::Type, vtkShade
 
   // A zero normal must not become NaN: VTK normalizes the interpolated point
   // normal, the cell normal and the normal of a degenerate triangle.
-  if (direct)
+  if (geometry)
   {
     vtkShaderProgram::Substitute(fs,
       "vec3 normalVCVSOutput = normalize(normalVCVSOutput);",
@@ -652,7 +772,7 @@ void PhongShaderGenerator::ReplaceShaderLight(std::map<vtkShader::Type, vtkShade
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
-void PhongShaderGenerator::SetUniforms(vtkShaderProgram* program, const PhongSignature& s) const
+void PhongShaderGenerator::SetUniforms(vtkShaderProgram* program, const PhongSignature& s)
 {
   if (!s.Lit)
   {
@@ -660,6 +780,17 @@ void PhongShaderGenerator::SetUniforms(vtkShaderProgram* program, const PhongSig
   }
   SetVec3(program, "li_ambient", this->Material.ka * this->AmbientLight);
   SetVec3(program, "li_ambientLight", this->AmbientLight);
+  if (!NeedsGeometry(s))
+  {
+    return;
+  }
+  program->SetUniformi("li_cameraParallel", this->Parallel ? 1 : 0);
+  if (HasEnvironment(s))
+  {
+    SetVec3(program, "li_kr", this->Reflectivity);
+    program->SetUniformMatrix3x3("li_environmentBasis", this->EnvironmentBasis);
+    this->Environment.Activate(program);
+  }
   if (!HasDirectLights(s))
   {
     return;
@@ -667,7 +798,6 @@ void PhongShaderGenerator::SetUniforms(vtkShaderProgram* program, const PhongSig
   SetVec3(program, "li_kd", this->Material.kd);
   SetVec3(program, "li_ks", this->Material.ks);
   program->SetUniformf("li_shininess", static_cast<float>(this->Material.shininess));
-  program->SetUniformi("li_cameraParallel", this->Parallel ? 1 : 0);
   if (!s.Specialize)
   {
     Arrays all;
@@ -739,9 +869,11 @@ bool PhongMapperCore::NeedRebuild(const void* primitive,
   vtkRenderer* renderer,
   vtkActor* actor,
   const PhongPrimitiveState& state,
-  std::string& errorOut)
+  std::string& errorOut,
+  std::string& warningOut)
 {
   std::string error;
+  PhongEnvironment::Messages environment;
   const PhongSignature now = this->Generator.UpdateScene(renderer,
     actor,
     *this->Settings,
@@ -749,12 +881,23 @@ bool PhongMapperCore::NeedRebuild(const void* primitive,
     state.HaveNormals,
     state.PerVertexPossible,
     state.VtkColors,
-    error);
+    error,
+    environment);
   errorOut.clear();
   if (error != this->Statistics->LastError)
   {
     this->Statistics->LastError = error;
     errorOut = error;
+  }
+  if (!environment.Error.empty()) // reported when the texture is prepared
+  {
+    errorOut += std::string(errorOut.empty() ? "" : "; ") + environment.Error;
+  }
+  warningOut = environment.Warning;
+  if (now.Environment != EnvironmentKind::None)
+  {
+    this->Statistics->EnvironmentTextureSize[0] = this->Generator.Environment.UploadedWidth();
+    this->Statistics->EnvironmentTextureSize[1] = this->Generator.Environment.UploadedHeight();
   }
   this->Current[primitive] = now;
   const auto built = this->Built.find(primitive);

@@ -23,16 +23,32 @@
  *   light has attenuation other than (1, 0, 0);
  * - specular code (PhongSpecular or BlinnPhongSpecular) only when ks != 0 and
  *   some light has Ls != 0;
- * - Saturate only when clamping is on.
+ * - Saturate only when clamping is on;
+ * - the mirror-reflection term kr E(r_v) (glsl/Environment.glsl:
+ *   EnvironmentDirection, EquirectangularCoordinates or CubeMapCoordinates,
+ *   BilinearLookup, the layout's EnvironmentLookup, SampleEnvironment;
+ *   Reflect unless the Phong specular term brought it; the uniforms li_kr,
+ *   li_environmentBasis, li_environmentSize and the sampler li_environment)
+ *   only when kr != 0 in some channel, the primitive has normals and the
+ *   renderer's EnvironmentTexture (else the mapper's) is an equirectangular
+ *   image or a cube map. Per fragment r_v = Reflect(v, n) after the two-sided
+ *   flip; per vertex E is sampled in the vertex shader for n and -n and
+ *   interpolated like the light sums. kr, the frame and the image's texels
+ *   are uniforms and uploads: they rebuild nothing.
  * Specialization off: one all-features loop over up to MaximumNumberOfLights
- * lights of any type (attenuation, cone and specular always evaluated).
+ * lights of any type (attenuation, cone and specular always evaluated); the
+ * environment term as above (it needs a texture to sample).
  */
 #ifndef LI_VTK_PHONG_SHADER_GENERATOR_H
 #define LI_VTK_PHONG_SHADER_GENERATOR_H
 
+#include "PhongEnvironment.h"
+
 #include "li/PhongShading.h"
 
-#include "vtkShader.h" // for vtkShader::Type
+#include "vtkShader.h"       // for vtkShader::Type
+#include "vtkSmartPointer.h" // for the environment texture
+#include "vtkTexture.h"      // for the environment texture
 
 #include <glm/vec3.hpp>
 
@@ -62,7 +78,10 @@ struct PhongSettings
   bool UseGlobalAmbient = false;             ///< false: vtkRenderer::Ambient
   glm::dvec3 GlobalAmbient{ 0.0, 0.0, 0.0 }; ///< used when UseGlobalAmbient
   bool Specialize = true;
-  int MaximumNumberOfLights = 64; ///< direct lights evaluated, in [1, 64]
+  int MaximumNumberOfLights = 64;                 ///< direct lights evaluated, in [1, 64]
+  glm::dvec3 Reflectivity{ 0.0, 0.0, 0.0 };       ///< kr of the mirror-reflection term
+  vtkSmartPointer<vtkTexture> EnvironmentTexture; ///< used when the renderer has none
+  int MaximumEnvironmentSize = 0;                 ///< 0: the driver's limit
 };
 
 /// What decides the generated code. Two scenes with equal signatures share
@@ -82,10 +101,12 @@ struct PhongSignature
   li::SpecularModel Model = li::SpecularModel::Phong;
   bool Clamp = true;
   int MaxLights = 64; ///< the size of the all-features shader's uniform arrays
+  EnvironmentKind Environment = EnvironmentKind::None; ///< the kr E(r_v) term
 
   bool operator==(const PhongSignature& o) const;
   bool operator!=(const PhongSignature& o) const { return !(*this == o); }
-  /// e.g. "lit distant=2 point=0 spot=1 attenuation specular=phong clamp".
+  /// e.g. "lit distant=2 point=0 spot=1 attenuation specular=phong clamp
+  /// environment=equirectangular".
   std::string ToString() const;
 };
 
@@ -118,7 +139,9 @@ public:
    * `perVertexPossible` whether a Gouraud vertex shader can be generated
    * (point normals, no geometry shader). Errors (invalid lights or
    * material) are returned in `error`, and the scene then has no direct
-   * light (and a black material for a material error).
+   * light (and a black material for a material error). The environment is
+   * prepared and uploaded here when the term is on and it changed; its
+   * messages go to `environmentMessages` then.
    */
   PhongSignature UpdateScene(vtkRenderer* renderer,
     vtkActor* actor,
@@ -127,15 +150,20 @@ public:
     bool haveNormals,
     bool perVertexPossible,
     bool vtkColors,
-    std::string& error);
+    std::string& error,
+    PhongEnvironment::Messages& environmentMessages);
 
   /// Replaces //VTK::Light::Dec and //VTK::Light::Impl (and the fragment
   /// normal's normalize) for `signature`. Requires signature.Lit.
   static void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*>& shaders,
     const PhongSignature& signature);
 
-  /// Sets the uniforms of the current scene (UpdateScene) on `program`.
-  void SetUniforms(vtkShaderProgram* program, const PhongSignature& signature) const;
+  /// Sets the uniforms of the current scene (UpdateScene) on `program`,
+  /// binding the environment texture when the signature has the term.
+  void SetUniforms(vtkShaderProgram* program, const PhongSignature& signature);
+
+  /// The environment texture (bound by SetUniforms until Deactivate).
+  PhongEnvironment Environment;
 
   /// The light and material declarations (uniforms) for `signature`.
   static std::string UniformDeclarations(const PhongSignature& signature, bool vertexStage);
@@ -145,6 +173,8 @@ private:
   li::Material<double> Material;
   glm::dvec3 AmbientLight{ 0.0 }; ///< G + sum La
   bool Parallel = false;
+  glm::dvec3 Reflectivity{ 0.0 };
+  float EnvironmentBasis[9] = {};  ///< li_environmentBasis, column-major
   int FragmentUniformVectors = -1; ///< the driver's limits, -1 until queried
   int VertexUniformVectors = -1;
 };
@@ -200,8 +230,9 @@ struct PhongStatistics
   std::string LastVertexSource;
   std::string LastSignature;
   std::string LastError;
-  std::string LastInputError; ///< of CheckRenderInputs, reported once
-  int LightLimit = 0;         ///< of the last generated shader
+  std::string LastInputError;               ///< of CheckRenderInputs, reported once
+  int LightLimit = 0;                       ///< of the last generated shader
+  int EnvironmentTextureSize[2] = { 0, 0 }; ///< of the last uploaded environment
 
   /// Remembers `problem`; true when it is new and not empty (to be reported).
   bool NewInputError(const std::string& problem)
@@ -227,12 +258,14 @@ public:
 
   /// GetNeedToRebuildShaders: converts the scene, true when the signature
   /// differs from the one `primitive`'s shader was built for. Reports new
-  /// errors through `errorOut` (empty when none or unchanged).
+  /// errors through `errorOut` (empty when none or unchanged), and the
+  /// environment's warning when it was prepared through `warningOut`.
   bool NeedRebuild(const void* primitive,
     vtkRenderer* renderer,
     vtkActor* actor,
     const PhongPrimitiveState& state,
-    std::string& errorOut);
+    std::string& errorOut,
+    std::string& warningOut);
 
   /// ReplaceShaderLight: true when this class replaced the lighting code
   /// (false: let VTK do it).
@@ -243,6 +276,15 @@ public:
 
   /// SetLightingShaderParameters: true when this class set the uniforms.
   bool SetUniforms(const void* primitive, vtkShaderProgram* program);
+
+  /// RenderPieceFinish: unbinds the environment texture.
+  void Finish() { this->Generator.Environment.Deactivate(); }
+
+  /// ReleaseGraphicsResources: the environment texture.
+  void ReleaseGraphicsResources(vtkWindow* window)
+  {
+    this->Generator.Environment.ReleaseGraphicsResources(window);
+  }
 
 private:
   PhongShaderGenerator Generator;

@@ -53,6 +53,8 @@ protected:
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO,
     vtkRenderer* ren,
     vtkActor* act) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
 
   li::vtk::PhongMapperCore Core;
 
@@ -84,13 +86,29 @@ bool vtkCompositePhongMapperHelper::GetNeedToRebuildShaders(vtkOpenGLHelper& cel
     !actor->GetShaderProperty()->HasGeometryShaderCode();
   state.VtkColors = true; // blocks may override the colour
 
-  std::string error;
-  const bool phongRebuild = this->Core.NeedRebuild(&cellBO, ren, actor, state, error);
+  std::string error, warning;
+  const bool phongRebuild = this->Core.NeedRebuild(&cellBO, ren, actor, state, error, warning);
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
   }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
   return vtkRebuild || phongRebuild;
+}
+
+void vtkCompositePhongMapperHelper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
+{
+  this->Core.Finish();
+  this->Superclass::RenderPieceFinish(ren, actor);
+}
+
+void vtkCompositePhongMapperHelper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Core.ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
 }
 
 void vtkCompositePhongMapperHelper::ReplaceShaderValues(

@@ -10,8 +10,10 @@
  * signature and the rebuild rules are those of vtkPhongMapper. ka and kd
  * always come from VTK's per-fragment colours (Ambient x AmbientColor,
  * Diffuse x DiffuseColor, or the block's colour when a block overrides it).
- * Value settings (Shininess, UseGlobalAmbient, GlobalAmbient) reach every
- * helper without Modified().
+ * Value settings (Shininess, UseGlobalAmbient, GlobalAmbient, Reflectivity)
+ * reach every helper without Modified(). The mirror-reflection term and its
+ * environment are vtkPhongMapper's (see there); each helper uploads its own
+ * copy of the environment texture.
  *
  * @sa vtkPhongMapper
  */
@@ -23,6 +25,8 @@
 
 #include <memory> // for std::shared_ptr
 #include <string> // for std::string
+
+class vtkTexture;
 
 namespace li
 {
@@ -119,6 +123,21 @@ public:
   int GetMaximumNumberOfLights() const;
   /// The light limit of the last generated shader (0 before the first).
   int GetLightLimit() const;
+  ///@}
+
+  ///@{
+  /// See vtkPhongMapper::SetReflectivity. Default (0, 0, 0).
+  void SetReflectivity(double r, double g, double b);
+  void SetReflectivity(const double rgb[3]) { this->SetReflectivity(rgb[0], rgb[1], rgb[2]); }
+  void GetReflectivity(double rgb[3]) const;
+  /// See vtkPhongMapper::SetEnvironmentTexture. Default nullptr.
+  void SetEnvironmentTexture(vtkTexture* texture);
+  vtkTexture* GetEnvironmentTexture() const;
+  /// See vtkPhongMapper::SetMaximumEnvironmentSize. Default 0.
+  void SetMaximumEnvironmentSize(int size);
+  int GetMaximumEnvironmentSize() const;
+  /// See vtkPhongMapper::GetEnvironmentTextureSize.
+  void GetEnvironmentTextureSize(int size[2]) const;
   ///@}
 
   /// How many times shader sources were generated (every helper and primitive type).

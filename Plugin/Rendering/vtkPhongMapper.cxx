@@ -68,13 +68,29 @@ bool vtkPhongMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
   state.VtkColors = this->VBOs->GetNumberOfComponents("scalarColor") != 0 ||
     (this->InterpolateScalarsBeforeMapping && this->ColorCoordinates) || this->HaveCellScalars;
 
-  std::string error;
-  const bool phongRebuild = this->Core->NeedRebuild(&cellBO, ren, actor, state, error);
+  std::string error, warning;
+  const bool phongRebuild = this->Core->NeedRebuild(&cellBO, ren, actor, state, error, warning);
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
   }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
   return vtkRebuild || phongRebuild;
+}
+
+void vtkPhongMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
+{
+  this->Core->Finish();
+  this->Superclass::RenderPieceFinish(ren, actor);
+}
+
+void vtkPhongMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Core->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
 }
 
 void vtkPhongMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,

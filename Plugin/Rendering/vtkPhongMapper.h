@@ -42,10 +42,32 @@
  * Lighting is computed per fragment by default; per vertex (Gouraud) on
  * request, when the input has point normals (otherwise per fragment).
  *
+ * Mirror reflection of the surroundings (li/Environment.h), beyond Phong:
+ *
+ *   I = Phong + kr E(r_v),  r_v = 2(n.v)n - v  (after the two-sided flip),
+ *
+ * added before the clamp; kr = Reflectivity (per channel, default 0: off),
+ * E the environment's linear radiance along r_v: the renderer's
+ * EnvironmentTexture (ParaView's Skybox background), or this mapper's
+ * EnvironmentTexture when the renderer has none, oriented by the renderer's
+ * EnvironmentUp and EnvironmentRight in both cases (the skybox's
+ * conventions). An equirectangular image or a cube map (vtkTexture CubeMap,
+ * six inputs), prepared by li::vtk::EnvironmentFromTexture as for the CPU
+ * twin (8-bit: sRGB decoded; float: linear; NaN/Inf texels become 0 with a
+ * warning), uploaded as float texels and interpolated bilinearly in the
+ * shader with the CPU's arithmetic (texelFetch, longitude wrap, pole clamp).
+ * Per vertex, E is sampled per vertex and interpolated like the light sums.
+ * With kr = 0 or no usable environment the shader has no environment code
+ * and no texture is prepared or bound; any other texture is an error and
+ * the object is drawn without the term.
+ *
  * Setters that change the generated code (SpecularModel, Interpolation,
- * Clamp, Specialization) call Modified(); value setters (Shininess,
- * UseGlobalAmbient, GlobalAmbient) do not, so they never rebuild shaders or
- * buffers.
+ * Clamp, Specialization) or the environment (EnvironmentTexture,
+ * MaximumEnvironmentSize) call Modified(); value setters (Shininess,
+ * UseGlobalAmbient, GlobalAmbient, Reflectivity) do not, so they never
+ * rebuild shaders or buffers. Changing kr between non-zero values, the
+ * environment's frame or its image content rebuilds no shader either (the
+ * image is uploaded again).
  *
  * @sa vtkCompositePhongMapper, li::PhongShading, li::vtk::ConvertLights
  */
@@ -57,6 +79,8 @@
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+
+class vtkTexture;
 
 namespace li
 {
@@ -162,6 +186,42 @@ public:
   /// The light limit of the last generated shader (0 before the first).
   int GetLightLimit() const;
 
+  ///@{
+  /**
+   * Reflectivity kr (per channel, >= 0) of the mirror-reflection term kr
+   * E(r_v). Default (0, 0, 0): no reflection, no environment code. A uniform
+   * between non-zero values: does not call Modified().
+   */
+  void SetReflectivity(double r, double g, double b);
+  void SetReflectivity(const double rgb[3]) { this->SetReflectivity(rgb[0], rgb[1], rgb[2]); }
+  void GetReflectivity(double rgb[3]) const;
+  ///@}
+
+  ///@{
+  /**
+   * The environment reflected when the renderer has no EnvironmentTexture
+   * (the renderer's wins); oriented by the renderer's EnvironmentUp and
+   * EnvironmentRight. Default: nullptr.
+   */
+  void SetEnvironmentTexture(vtkTexture* texture);
+  vtkTexture* GetEnvironmentTexture() const;
+  ///@}
+
+  ///@{
+  /**
+   * The largest width or height of the uploaded environment image (of one
+   * face of a cube map); a larger image is halved (2x2 box average) until it
+   * fits, with one warning. 0 (default): the driver's GL_MAX_TEXTURE_SIZE
+   * (divided by 6 for a cube map, whose faces are stacked).
+   */
+  void SetMaximumEnvironmentSize(int size);
+  int GetMaximumEnvironmentSize() const;
+  ///@}
+
+  /// Width and height of the environment texture uploaded last (W x 6W for
+  /// a cube map of W x W faces); 0 x 0 before the first.
+  void GetEnvironmentTextureSize(int size[2]) const;
+
   /// How many times shader sources were generated (every primitive type).
   int GetShaderRebuildCount() const;
   /// The fragment shader source generated last (empty before the first render).
@@ -179,6 +239,9 @@ protected:
   /// Draws nothing, with one error, for point normals of the wrong size;
   /// disables VTK's VBO shift and scale for an input with Inf coordinates.
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+  /// Unbinds the environment texture after drawing.
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
     vtkRenderer* ren,
