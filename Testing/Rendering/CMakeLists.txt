@@ -33,3 +33,12 @@ li_add_gtest(TestPhongMapperAccuracy
   VTK_MODULES VTK::RenderingOpenGL2
   DISPLAY
   LABELS render)
+
+li_add_gtest(TestPhongEnvironment
+  SOURCES TestPhongEnvironment.cxx
+  LIBRARIES LocalIlluminationPhongAccuracy LocalIllumination::Rendering LocalIllumination::Filters LocalIllumination::Core VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources VTK::CommonDataModel
+  VTK_MODULES VTK::RenderingOpenGL2
+  DISPLAY
+  LABELS render)
+target_compile_definitions(TestPhongEnvironment PRIVATE
+  LI_ENVIRONMENT_DIR="${PROJECT_SOURCE_DIR}/Data/Environments")

@@ -59,7 +59,8 @@ MakeSpot(double x, double y, double z, double cone, double exponent, double r, d
   return light;
 }
 
-/// The unit sphere with exact normals n = (p - c)/|p - c|, c = 0.
+} // namespace
+
 vtkSmartPointer<vtkPolyData> ExactSphere(int theta, int phi)
 {
   vtkNew<vtkSphereSource> source;
@@ -83,7 +84,6 @@ vtkSmartPointer<vtkPolyData> ExactSphere(int theta, int phi)
   sphere->GetPointData()->SetNormals(normals);
   return sphere;
 }
-} // namespace
 
 AccuracyScene AccuracyScene::Distant()
 {
@@ -166,11 +166,123 @@ std::string Errors::ToString() const
   {
     os << " (" << this->excluded << " on a spot edge excluded)";
   }
+  if (this->worstRow >= 0)
+  {
+    os << "; worst at row " << this->worstRow << ", column " << this->worstCol << ": ("
+       << this->worstActual.x * 255 << ", " << this->worstActual.y * 255 << ", "
+       << this->worstActual.z * 255 << ")/255, expected (" << this->worstExpected.x * 255 << ", "
+       << this->worstExpected.y * 255 << ", " << this->worstExpected.z * 255 << ")/255";
+  }
   if (this->milliseconds > 0)
   {
     os << ", " << this->milliseconds << " ms/frame";
   }
   return os.str();
+}
+
+void Errors::Add(const float actual[3], const glm::dvec3& expected, int row, int col)
+{
+  for (int ch = 0; ch < 3; ++ch)
+  {
+    const double e = std::abs(static_cast<double>(actual[ch]) - expected[ch]);
+    this->sum[ch] += e;
+    if (e > this->max[ch] && e > std::max({ this->max[0], this->max[1], this->max[2] }))
+    {
+      this->worstRow = row;
+      this->worstCol = col;
+      this->worstActual = glm::dvec3(actual[0], actual[1], actual[2]);
+      this->worstExpected = expected;
+    }
+    this->max[ch] = std::max(this->max[ch], e);
+  }
+  ++this->pixels;
+}
+
+void Errors::Finish()
+{
+  for (int ch = 0; ch < 3; ++ch)
+  {
+    this->mean[ch] = this->pixels ? this->sum[ch] / static_cast<double>(this->pixels) : 0.0;
+  }
+}
+
+bool Errors::WithinTarget() const
+{
+  for (int ch = 0; ch < 3; ++ch)
+  {
+    if (!(this->mean[ch] <= 0.5 / 255.0) || !(this->max[ch] <= 2.0 / 255.0))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool SphereHits::Interior(int row, int col, int margin) const
+{
+  if (row < margin || col < margin || row >= this->size - margin || col >= this->size - margin)
+  {
+    return false;
+  }
+  for (int dr = -margin; dr <= margin; ++dr)
+  {
+    for (int dc = -margin; dc <= margin; ++dc)
+    {
+      if (!this->hit[this->Index(row + dr, col + dc)])
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+SphereHits CastSphere(vtkCamera* camera, int n)
+{
+  SphereHits hits;
+  hits.size = n;
+  vtkNew<vtkMatrix4x4> inverse;
+  inverse->DeepCopy(camera->GetCompositeProjectionTransformMatrix(1.0, -1, 1));
+  inverse->Invert();
+  hits.eye =
+    glm::dvec3(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
+  auto unproject = [&inverse](double x, double y, double z)
+  {
+    const double in[4] = { x, y, z, 1.0 };
+    double out[4];
+    inverse->MultiplyPoint(in, out);
+    return glm::dvec3(out[0], out[1], out[2]) / out[3];
+  };
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  hits.hit.assign(count, 0);
+  hits.where.assign(count, glm::dvec3(0.0));
+  hits.from.assign(count, glm::dvec3(0.0));
+  hits.direction.assign(count, glm::dvec3(0.0));
+  for (int row = 0; row < n; ++row)
+  {
+    for (int col = 0; col < n; ++col)
+    {
+      const double x = 2.0 * (col + 0.5) / n - 1.0;
+      const double y = 2.0 * ((n - 1 - row) + 0.5) / n - 1.0;
+      const glm::dvec3 a = unproject(x, y, -1.0);
+      const glm::dvec3 d = glm::normalize(unproject(x, y, 1.0) - a);
+      const std::size_t k = hits.Index(row, col);
+      hits.from[k] = a;
+      hits.direction[k] = d;
+      // |a + t d|^2 = 1
+      const double b = glm::dot(a, d);
+      const double c = glm::dot(a, a) - 1.0;
+      const double disc = b * b - c;
+      if (disc < 0)
+      {
+        continue;
+      }
+      const double t = -b - std::sqrt(disc);
+      hits.hit[k] = 1;
+      hits.where[k] = a + t * d;
+    }
+  }
+  return hits;
 }
 
 namespace
@@ -266,62 +378,18 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
   options.specular = s.blinn ? li::SpecularModel::BlinnPhong : li::SpecularModel::Phong;
   options.clamp = true;
 
-  // Pixel rays from the camera's own matrices (world -> clip, inverted).
   const int n = s.size;
-  vtkNew<vtkMatrix4x4> inverse;
-  inverse->DeepCopy(camera->GetCompositeProjectionTransformMatrix(1.0, -1, 1));
-  inverse->Invert();
-  const glm::dvec3 eye(
-    camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
-  auto unproject = [&inverse](double x, double y, double z)
-  {
-    const double in[4] = { x, y, z, 1.0 };
-    double out[4];
-    inverse->MultiplyPoint(in, out);
-    return glm::dvec3(out[0], out[1], out[2]) / out[3];
-  };
-  // hit[row][col] with row 0 at the top, as in the captured image.
-  std::vector<char> hit(static_cast<std::size_t>(n) * n, 0);
-  std::vector<glm::dvec3> where(hit.size());
-  for (int row = 0; row < n; ++row)
-  {
-    for (int col = 0; col < n; ++col)
-    {
-      const double x = 2.0 * (col + 0.5) / n - 1.0;
-      const double y = 2.0 * ((n - 1 - row) + 0.5) / n - 1.0;
-      const glm::dvec3 a = unproject(x, y, -1.0);
-      const glm::dvec3 d = glm::normalize(unproject(x, y, 1.0) - a);
-      // |a + t d|^2 = 1
-      const double b = glm::dot(a, d);
-      const double c = glm::dot(a, a) - 1.0;
-      const double disc = b * b - c;
-      if (disc < 0)
-      {
-        continue;
-      }
-      const double t = -b - std::sqrt(disc);
-      hit[row * n + col] = 1;
-      where[row * n + col] = a + t * d;
-    }
-  }
-  double sum[3] = { 0, 0, 0 };
+  const SphereHits hits = CastSphere(camera, n);
+  const glm::dvec3& eye = hits.eye;
   for (int row = 2; row < n - 2; ++row)
   {
     for (int col = 2; col < n - 2; ++col)
     {
-      bool inside = true;
-      for (int dr = -2; dr <= 2 && inside; ++dr)
-      {
-        for (int dc = -2; dc <= 2 && inside; ++dc)
-        {
-          inside = hit[(row + dr) * n + col + dc] != 0;
-        }
-      }
-      if (!inside)
+      if (!hits.Interior(row, col))
       {
         continue;
       }
-      const glm::dvec3 p = where[row * n + col];
+      const glm::dvec3 p = hits.where[hits.Index(row, col)];
       // The rasterized fragment lies on the same pixel ray, off the exact
       // sphere by the tessellation's sagitta (~2e-5 at 512x256, more at
       // grazing angles): a pixel whose ray segment p -+ DepthTolerance crosses
@@ -353,19 +421,10 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
         point, material, li::Span<const li::Light<double>>(lights.data(), lights.size()), options);
       float actual[3];
       image.getpixel(col, row, actual, 3);
-      for (int ch = 0; ch < 3; ++ch)
-      {
-        const double e = std::abs(static_cast<double>(actual[ch]) - expected.color[ch]);
-        sum[ch] += e;
-        errors.max[ch] = std::max(errors.max[ch], e);
-      }
-      ++errors.pixels;
+      errors.Add(actual, expected.color, row, col);
     }
   }
-  for (int ch = 0; ch < 3; ++ch)
-  {
-    errors.mean[ch] = errors.pixels ? sum[ch] / static_cast<double>(errors.pixels) : 0.0;
-  }
+  errors.Finish();
   return errors;
 }
 

@@ -13,9 +13,14 @@
 #include "vtkLight.h"
 #include "vtkSmartPointer.h"
 
+#include <glm/vec3.hpp>
+
 #include <cstddef>
 #include <string>
 #include <vector>
+
+class vtkCamera;
+class vtkPolyData;
 
 namespace li::testing::accuracy
 {
@@ -52,7 +57,42 @@ struct Errors
     0; ///< interior pixels whose ray crosses a spot cone edge within 2e-4 of the sphere
   double milliseconds = 0;      ///< median time of a frame (only when timed)
   std::string ToString() const; ///< in 1/255 units
+
+  /// Accumulates |actual - expected| per channel for the pixel (row, col).
+  void Add(const float actual[3], const glm::dvec3& expected, int row = -1, int col = -1);
+  /// The pixel of the largest error, and its values (for failure messages).
+  int worstRow = -1, worstCol = -1;
+  glm::dvec3 worstActual{ 0.0 }, worstExpected{ 0.0 };
+  /// Turns the sums of Add into means.
+  void Finish();
+  /// mean <= 0.5/255 and max <= 2/255 in every channel (the accuracy target).
+  bool WithinTarget() const;
+
+private:
+  double sum[3] = { 0, 0, 0 };
 };
+
+/**
+ * The pixel rays of `camera` (its own projection and view, inverted) in a
+ * size x size window, and their first hits on the unit sphere at the origin;
+ * row 0 at the top, as in a captured image.
+ */
+struct SphereHits
+{
+  int size = 0;
+  glm::dvec3 eye{ 0.0 };
+  std::vector<char> hit;                   ///< per pixel
+  std::vector<glm::dvec3> where;           ///< the hit point, when hit
+  std::vector<glm::dvec3> from, direction; ///< the ray: from + t direction, unit direction
+
+  std::size_t Index(int row, int col) const { return std::size_t(row) * std::size_t(size) + col; }
+  /// The pixel and every pixel within `margin` of it hit the sphere.
+  bool Interior(int row, int col, int margin = 2) const;
+};
+SphereHits CastSphere(vtkCamera* camera, int size);
+
+/// The unit sphere with exact normals n = p/|p| (vtkSphereSource's tessellation).
+vtkSmartPointer<vtkPolyData> ExactSphere(int theta, int phi);
 
 /// Renders `scene` and compares it with the CPU twin. `timedFrames` > 0 also
 /// times that many further frames (median in Errors::milliseconds).
