@@ -10,7 +10,8 @@
         ambient-only, point, distant and spot lights with separate ambient,
         diffuse and specular colours (see the extended Light Inspector),
         attenuation 1/(a + b q + c q^2), spot exponent, unbounded shininess,
-        clamped to [0, 1].
+        clamped to [0, 1]; optionally the mirror reflection of the view's environment
+        (Reflectivity).
       </Documentation>
       <DoubleVectorProperty name="PhongShininess" label="Phong Shininess" command="SetPhongShininess"
         number_of_elements="1" default_values="-1">
@@ -54,6 +55,16 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="UseGlobalAmbient" value="1" />
         </Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Reflectivity" label="Reflectivity" command="SetReflectivity"
+        number_of_elements="3" default_values="0 0 0">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
+        <Documentation>
+          Reflectivity kr = [KR KG KB] of the mirror reflection I = Phong + kr E(r_v): the view's
+          environment E (the Background texture when Background is Skybox, oriented by
+          Environment North and East) seen along the reflected view vector r_v = 2(n.v)n - v,
+          added before the clamp. Default: 0 0 0 (no reflection, no extra shader code).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ShaderSpecialization" label="Shader Specialization" command="SetSpecialization"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
@@ -75,6 +86,7 @@
             <Property name="ClampColor" />
             <Property name="UseGlobalAmbient" />
             <Property name="GlobalAmbient" />
+            <Property name="Reflectivity" />
             <Property name="ShaderSpecialization" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />
@@ -98,6 +110,7 @@
             <Property name="ClampColor" />
             <Property name="UseGlobalAmbient" />
             <Property name="GlobalAmbient" />
+            <Property name="Reflectivity" />
             <Property name="ShaderSpecialization" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />
@@ -121,6 +134,7 @@
             <Property name="ClampColor" />
             <Property name="UseGlobalAmbient" />
             <Property name="GlobalAmbient" />
+            <Property name="Reflectivity" />
             <Property name="ShaderSpecialization" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />
@@ -144,6 +158,7 @@
             <Property name="ClampColor" />
             <Property name="UseGlobalAmbient" />
             <Property name="GlobalAmbient" />
+            <Property name="Reflectivity" />
             <Property name="ShaderSpecialization" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Phong Surface" />

@@ -96,6 +96,14 @@ void vtkPhongSurfaceRepresentation::SetSpecialization(bool specialize)
   this->Modified();
 }
 
+void vtkPhongSurfaceRepresentation::SetReflectivity(double r, double g, double b)
+{
+  ForBothMappers(this->Mapper,
+    this->LODMapper,
+    [&](vtkCompositePhongMapper* m) { m->SetReflectivity(r, g, b); });
+  this->Modified();
+}
+
 void vtkPhongSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

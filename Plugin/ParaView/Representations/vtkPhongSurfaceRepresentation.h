@@ -6,7 +6,8 @@
  * The "Phong Surface" representation: ParaView's surface representation whose
  * mappers are vtkCompositePhongMapper, so the view's lights are rendered with
  * separate ambient, diffuse and specular colours, attenuation, spot exponent,
- * ambient-only lights, global ambient and unbounded shininess. Every setting
+ * ambient-only lights, global ambient, unbounded shininess and the mirror
+ * reflection of the view's environment (Reflectivity). Every setting
  * is forwarded to both the full-resolution and the LOD mapper; each states its
  * default, which is the mapper's.
  *
@@ -63,6 +64,15 @@ public:
    * all-features shader.
    */
   void SetSpecialization(bool specialize);
+
+  /**
+   * Reflectivity kr (per channel, >= 0) of the mirror-reflection term
+   * I = Phong + kr E(r_v): the view's environment (the renderer's
+   * EnvironmentTexture, which ParaView sets for Background: Skybox and for
+   * environment lighting), oriented by Environment North and East, seen along
+   * the reflected view vector. Default: (0, 0, 0), no reflection.
+   */
+  void SetReflectivity(double r, double g, double b);
 
 protected:
   vtkPhongSurfaceRepresentation();
