@@ -9,6 +9,7 @@
 // environments, and wrong renders (a 5% tint, a flipped orientation) that
 // must fail the comparison. EXRs are read with OpenImageIO, rows flipped so
 // that row 0 is the bottom (v = 0), as in a vtkImageData.
+#include "EnvironmentImages.h"
 #include "EnvironmentInput.h"
 #include "PhongAccuracy.h"
 #include "PhongMapping.h"
@@ -71,22 +72,21 @@ constexpr double Pi = 3.14159265358979323846;
 /// A float RGB image of w x h texels, texel (i, j) = f(i, j), row 0 at the bottom.
 vtkSmartPointer<vtkImageData> MakeImage(int w, int h, const std::function<glm::dvec3(int, int)>& f)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(w, h, 1);
-  vtkNew<vtkFloatArray> rgb;
-  rgb->SetName("RGB");
-  rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(vtkIdType(w) * h);
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
+  glm::dvec3 texel(0.0); // of the tuple last asked for: f once per texel
+  vtkIdType last = -1;
+  return li::testing::MakeEnvironmentImage<vtkFloatArray>(w,
+    h,
+    1,
+    3,
+    [&](vtkIdType t, int c)
     {
-      const glm::dvec3 c = f(i, j);
-      rgb->SetTuple3(vtkIdType(j) * w + i, c.x, c.y, c.z);
-    }
-  }
-  image->GetPointData()->SetScalars(rgb);
-  return image;
+      if (t != last)
+      {
+        texel = f(int(t % w), int(t / w));
+        last = t;
+      }
+      return texel[c];
+    });
 }
 
 /// Data/Environments/<name> read with OpenImageIO as float RGB, row 0 at the bottom.
