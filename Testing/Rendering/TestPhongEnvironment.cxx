@@ -209,6 +209,8 @@ struct EnvScene
   std::vector<vtkSmartPointer<vtkLight>> lights{ BlackLight() };
   glm::dvec3 up{ 0, 1, 0 }, right{ 1, 0, 0 };
   bool perVertex = false;
+  bool blinn = false;
+  bool specialize = true;
   bool composite = false;
   int theta = 1024, phi = 512;
   int maximumSize = 0;
@@ -283,6 +285,8 @@ struct EnvRig
     mapper->SetReflectivity(s.kr.x, s.kr.y, s.kr.z);
     mapper->SetInterpolation(s.perVertex ? Mapper::PER_VERTEX : Mapper::PER_FRAGMENT);
     mapper->SetMaximumEnvironmentSize(s.maximumSize);
+    mapper->SetSpecularModel(s.blinn ? Mapper::BLINN_PHONG : Mapper::PHONG);
+    mapper->SetSpecialization(s.specialize);
     if (s.onMapper)
     {
       mapper->SetEnvironmentTexture(s.texture);
@@ -352,6 +356,7 @@ struct Twin
     this->material.kr = s.kr;
     this->options.globalAmbient = li::vtk::GlobalAmbient(rig.renderer);
     this->options.clamp = true;
+    this->options.specular = s.blinn ? li::SpecularModel::BlinnPhong : li::SpecularModel::Phong;
     if (s.texture)
     {
       std::string warning;
@@ -996,6 +1001,38 @@ TEST(PhongEnvironmentSpecialization, ValueChangesRebuildNothing)
   rig.renderer->GetActiveCamera()->Azimuth(30);
   ExpectWithinTarget(MeasureFragment(rig, s, rig.Render()), "camera moved");
   EXPECT_EQ(rig.Rebuilds(), rebuilds) << rig.Signature();
+}
+
+TEST(PhongEnvironmentSpecialization, EveryLightingVariantWithTheTerm)
+{
+  // The term beside Blinn-Phong (Reflect comes from the environment code),
+  // Phong (from the specular code), and the all-features shader.
+  struct Variant
+  {
+    bool blinn, specialize;
+    const char* name;
+  };
+  for (const Variant& variant : { Variant{ false, true, "Phong" },
+         Variant{ true, true, "Blinn-Phong" },
+         Variant{ false, false, "all-features" } })
+  {
+    EnvScene s;
+    s.texture = MakeTexture(DirectionImage(128, 64));
+    s.kd = 0.4;
+    s.ks = 0.3;
+    s.kr = glm::dvec3(0.5, 0.6, 0.4);
+    s.lights = { WhiteLight(1, 1, 1), WhiteLight(-1, 0.5, 1) };
+    s.blinn = variant.blinn;
+    s.specialize = variant.specialize;
+    EnvRig rig(s);
+    ExpectWithinTarget(MeasureFragment(rig, s, rig.Render()), variant.name);
+    EXPECT_TRUE(Has(rig.Signature(), "environment=equirectangular")) << rig.Signature();
+    const std::string fs = rig.Source();
+    const std::size_t first = fs.find("vec3 Reflect(");
+    EXPECT_NE(first, std::string::npos) << variant.name;
+    EXPECT_EQ(fs.find("vec3 Reflect(", first + 1), std::string::npos)
+      << variant.name << ": Reflect defined once";
+  }
 }
 
 // --- bad input -----------------------------------------------------------------
