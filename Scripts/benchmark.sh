@@ -68,9 +68,10 @@ echo "benchmark: $out.md, $out.csv, $out.png, ${out}Defaults.md, ${out}Defaults.
 /usr/bin/python3 "$here/Testing/Benchmarks/BenchmarkTable.py" "$here/Testing/Benchmarks/ReflectionVectors.json" \
   "$here/Testing/Benchmarks/ReflectionVectors.md" "Reflection vectors and CPU Phong" "bash Scripts/benchmark.sh"
 
-# The Phong mapper against VTK's default mapper (llvmpipe under Xvfb).
-xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMapper" \
-  --out "$here/Testing/Benchmarks/PhongMapper"
+# The Phong mapper against VTK's default mapper (llvmpipe under Xvfb), and the
+# mirror-reflection term's cost in one of the HDR environments.
+(cd "$here" && xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMapper" \
+  --out "$here/Testing/Benchmarks/PhongMapper" --environment Data/Environments/city.exr)
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotPhongMapper.py" "$here/Testing/Benchmarks/PhongMapper.csv" \
   "$here/Testing/Benchmarks/PhongMapper.png"
 # What llvmpipe compiled for the 16-light frame (instructions, gathers, divisions).

@@ -3,9 +3,12 @@
 # The Stanford bunny (CGAL's bunny00, 75,408 triangles, Data/Meshes/bunny00.vtp)
 # through the plugin: Surface Normals, Reflection Vectors (arrows for one
 # light) and a Phong Surface lit by global ambient, a point light with
-# attenuation, a spot light and a distant light. Writes OUTPUT.png and
-# OUTPUT-compare.png (ParaView's default lighting of the same lights on the
-# left, the Phong Surface on the right, each panel labelled).
+# attenuation, a spot light and a distant light; then the same Phong Surface
+# with a mirror-reflection term in an HDR environment (Data/Environments/
+# city.exr, read through OpenImageIO) shown as the view's skybox. Writes
+# OUTPUT.png and OUTPUT-compare.png (ParaView's default lighting of the same
+# lights, the Phong Surface, and the reflecting Phong Surface, each panel
+# labelled).
 import os
 import sys
 
@@ -129,8 +132,18 @@ surface.PhongShininess = 60.0
 save(output, "Phong Surface (this plugin)",
      "ambient, diffuse and specular colour per light, ambient-only light, global ambient")
 
+# The lecture's "need other techniques": the environment reflected along the
+# view reflection, I = Phong + kr E(r_v), with the environment as the skybox.
+mirror = output[:-4] + "-mirror.png"
+localillumination.UseEnvironment(os.path.join(here, "..", "Data", "Environments", "city.exr"), view)
+surface.Reflectivity = [0.15, 0.15, 0.15]  # the environment is HDR: its sky is brighter than 1
+labelDisplay.Color = [0.05, 0.05, 0.05]  # on the bright skybox
+captionDisplay.Color = [0.05, 0.05, 0.05]
+save(mirror, "Phong Surface + mirror reflection",
+     "kr = 0.15: the city environment (the skybox) seen along the view reflection")
+
 append = vtkImageAppend()
-for path in (stock, output):
+for path in (stock, output, mirror):
     reader = vtkPNGReader()
     reader.SetFileName(path)
     reader.Update()
@@ -141,8 +154,10 @@ writer.SetFileName(output[:-4] + "-compare.png")
 writer.SetInputConnection(append.GetOutputPort())
 writer.Write()
 os.remove(stock)
+os.remove(mirror)
 print("wrote", output)
-print("wrote", output[:-4] + "-compare.png", "(left: ParaView's default lighting, right: Phong Surface)")
+print("wrote", output[:-4] + "-compare.png",
+      "(left: ParaView's default lighting, middle: Phong Surface, right: with mirror reflection)")
 sys.stdout.flush()
 del view
 os._exit(0)

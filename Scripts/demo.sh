@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Scripts/demo.sh [OUTPUT.png]: set up a fresh machine, build, and render the
 # demo with pvbatch and the plugin: the Stanford bunny through Surface Normals,
-# Reflection Vectors and a Phong Surface lit by the lecture's four light types.
+# Reflection Vectors and a Phong Surface lit by the lecture's four light types,
+# then with a mirror-reflection term in an HDR environment (the skybox).
 # Writes OUTPUT.png (default ./demo.png) and OUTPUT-compare.png (ParaView's
-# default lighting beside the Phong Surface) and prints their paths.
+# default lighting, the Phong Surface, and the reflecting Phong Surface side by
+# side) and prints their paths.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build="$here/build"

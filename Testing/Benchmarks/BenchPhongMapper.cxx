@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--rounds N]
-// [--round-frames N] [--lights N,...] [--no-tessellation] [--quick]: frame
+// [--round-frames N] [--lights N,...] [--no-tessellation] [--quick]
+// [--environment FILE]: frame
 // times of VTK's default mapper, vtkPhongMapper and vtkPhongMapper with
 // specialization off on a 1M-triangle sphere at 1024x1024 for 1 distant, 4,
 // 16 and 64 mixed lights (--lights: only those counts); for 1 light, the
 // spread of VTK default / vtkPhongMapper over --rounds rounds of
 // --round-frames frames of each, the two mappers alternating which goes
 // first; then (unless --no-tessellation) per-vertex against per-fragment
-// shading, time and error against the CPU twin, at several tessellations. Not
+// shading, time and error against the CPU twin, at several tessellations;
+// with --environment (an equirectangular image), the mirror-reflection term's
+// cost: the 1- and 16-light frames with the term on (Reflectivity 0.35), with
+// the environment present and Reflectivity 0, and without an environment, in
+// alternating rounds beside a control pair of two identical mappers, and the
+// CPU twin's (vtkPhongShading) time per point with and without the term. Not
 // a test: run it under xvfb-run on an otherwise idle machine (llvmpipe renders
 // on the CPU). Writes PREFIX.md and PREFIX.csv when --out is given.
 //
@@ -20,7 +26,9 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkPhongMapper.h"
 #include "vtkPolyData.h"
@@ -29,7 +37,11 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkOpenImageIOReader.h"
+#include "vtkPhongShading.h"
+#include "vtkPointData.h"
 #include "vtkSphereSource.h"
+#include "vtkTexture.h"
 
 #include <algorithm>
 #include <chrono>
@@ -294,6 +306,135 @@ std::string Fixed(double v, int digits)
   os << std::fixed << std::setprecision(digits) << v;
   return os.str();
 }
+
+/// The ratio b/a of each round's medians.
+std::vector<double> RoundRatios(const std::vector<std::pair<double, double>>& rounds)
+{
+  std::vector<double> ratios;
+  for (const auto& [a, b] : rounds)
+  {
+    ratios.push_back(b / a);
+  }
+  return ratios;
+}
+
+/// "median (IQR lo-hi)" of ratios.
+std::string Spread(const std::vector<double>& ratios)
+{
+  return Fixed(Quantile(ratios, 0.5), 3) + " (" + Fixed(Quantile(ratios, 0.25), 3) + "-" +
+    Fixed(Quantile(ratios, 0.75), 3) + ")";
+}
+
+/// 3. The mirror-reflection term: frames with it on, with the environment
+/// present and Reflectivity 0, without an environment, and a control pair of
+/// two identical mappers (how far two equal rigs drift apart in this run);
+/// then the CPU twin's time per point. Appends to md and csv.
+void EnvironmentSection(vtkPolyData* mesh,
+  const std::string& file,
+  int rounds,
+  int roundFrames,
+  std::ostream& md,
+  std::ostream& csv)
+{
+  vtkNew<vtkOpenImageIOReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkNew<vtkTexture> texture;
+  texture->SetInputConnection(reader->GetOutputPort());
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  const vtkIdType triangles = mesh->GetNumberOfPolys();
+  md << "\n## Mirror reflection: the environment term's cost, " << triangles
+     << " triangles at 1024x1024, `" << file.substr(file.find_last_of('/') + 1) << "` (" << dims[0]
+     << "x" << dims[1] << ")\n\nEach ratio is a frame time over the plain vtkPhongMapper's (no "
+     << "environment) in " << rounds << " alternating rounds of " << roundFrames
+     << " frames each: median (interquartile range). *control*: a second plain "
+        "vtkPhongMapper, the noise of this run.\n\n| lights | plain ms | term on (kr = 0.35) | "
+        "environment, kr = 0 | control |\n|---|---|---|---|---|\n";
+  for (int count : { 1, 16 })
+  {
+    Rig plain(mesh, Mapper::Phong, count);
+    Rig control(mesh, Mapper::Phong, count);
+    Rig off(mesh, Mapper::Phong, count);
+    Rig on(mesh, Mapper::Phong, count);
+    for (Rig* rig : { &off, &on })
+    {
+      auto* phong = vtkPhongMapper::SafeDownCast(rig->mapper);
+      phong->SetEnvironmentTexture(texture);
+      const double kr = rig == &on ? 0.35 : 0.0;
+      phong->SetReflectivity(kr, kr, kr);
+      rig->Frame(); // builds the shader, uploads the environment
+    }
+    const auto termRounds = AlternatingRounds(plain, on, rounds, roundFrames);
+    const auto offRounds = AlternatingRounds(plain, off, rounds, roundFrames);
+    const auto controlRounds = AlternatingRounds(plain, control, rounds, roundFrames);
+    std::vector<double> plainMs;
+    for (const auto* r : { &termRounds, &offRounds, &controlRounds })
+    {
+      for (const auto& ab : *r)
+      {
+        plainMs.push_back(ab.first);
+      }
+    }
+    const std::vector<double> term = RoundRatios(termRounds);
+    const std::vector<double> kr0 = RoundRatios(offRounds);
+    const std::vector<double> noise = RoundRatios(controlRounds);
+    md << "| " << (count == 1 ? "1 distant" : std::to_string(count) + " mixed") << " | "
+       << Fixed(Median(plainMs), 1) << " | " << Spread(term) << " | " << Spread(kr0) << " | "
+       << Spread(noise) << " |\n";
+    const char* names[] = { "term on", "kr = 0", "control" };
+    const std::vector<double>* lists[] = { &term, &kr0, &noise };
+    for (int k = 0; k < 3; ++k)
+    {
+      for (std::size_t r = 0; r < lists[k]->size(); ++r)
+      {
+        csv << "environment," << names[k] << "," << count << ",,," << triangles << ",per-fragment,"
+            << Fixed((*lists[k])[r], 4) << ",,," << r + 1 << "\n";
+      }
+    }
+    auto* onMapper = vtkPhongMapper::SafeDownCast(on.mapper);
+    std::cerr << count << " lights, environment: " << onMapper->GetShaderSignature() << "\n";
+  }
+  md << "\nThe ratios are per round (term on / plain, ...), so each column's spread is that of "
+        "the comparison itself; the control column shows what equal rigs give.\n";
+
+  // The CPU twin: vtkPhongShading on the mesh's points, term off and on.
+  md << "\n### The CPU twin (vtkPhongShading), " << mesh->GetNumberOfPoints()
+     << " points, 1 distant light, median of " << rounds
+     << " executions\n\n| reflectivity | ms | ns per point |\n|---|---|---|\n";
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(false);
+  light->SetPosition(1, 1, 1);
+  light->SetFocalPoint(0, 0, 0);
+  vtkNew<vtkLightCollection> lights;
+  lights->AddItem(light);
+  for (double kr : { 0.0, 0.35 })
+  {
+    vtkNew<vtkPhongShading> shading;
+    shading->SetInputData(mesh);
+    shading->SetLights(lights);
+    shading->SetEyePosition(0, 0, 3.2);
+    shading->SetEnvironmentTexture(texture);
+    shading->SetReflectivity(kr, kr, kr);
+    shading->Update(); // output arrays and the prepared environment
+    std::vector<double> ms;
+    for (int r = 0; r < rounds; ++r)
+    {
+      shading->Modified();
+      const auto start = std::chrono::steady_clock::now();
+      shading->Update();
+      ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+          .count());
+    }
+    const double t = Median(ms);
+    md << "| " << Fixed(kr, 2) << " | " << Fixed(t, 1) << " | "
+       << Fixed(t * 1e6 / static_cast<double>(mesh->GetNumberOfPoints()), 1) << " |\n";
+    csv << "cpu-twin,vtkPhongShading kr=" << Fixed(kr, 2) << ",1,,," << triangles << ",per-point,"
+        << Fixed(t, 3) << ",,,\n";
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -305,7 +446,8 @@ int main(int argc, char* argv[])
   bool quick = false;
   bool tessellation = true;
   std::vector<int> lightCounts{ 1, 4, 16, 64 };
-  int theta = 1002; // the frame-time mesh: theta x theta/2 (1002: 998k triangles)
+  int theta = 1002;        // the frame-time mesh: theta x theta/2 (1002: 998k triangles)
+  std::string environment; // an equirectangular image: the mirror-reflection section
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -337,6 +479,10 @@ int main(int argc, char* argv[])
       {
         lightCounts.push_back(std::max(1, std::atoi(count.c_str())));
       }
+    }
+    else if (arg == "--environment" && i + 1 < argc)
+    {
+      environment = argv[++i];
     }
     else if (arg == "--no-tessellation")
     {
@@ -373,7 +519,8 @@ int main(int argc, char* argv[])
     {
       std::cerr << "usage: BenchPhongMapper [--out PREFIX] [--frames N] [--theta N] [--rounds N] "
                    "[--round-frames N] [--lights N,...] [--no-tessellation] [--quick] "
-                   "[--dump-shader] [--dump-jit DIR specialized|all-features|vtk]\n";
+                   "[--environment FILE] [--dump-shader] [--dump-jit DIR "
+                   "specialized|all-features|vtk]\n";
       return 2;
     }
   }
@@ -496,6 +643,10 @@ int main(int argc, char* argv[])
        << Fixed(ms[1], 2) << " | " << cells[1] << " | " << Fixed(ms[0], 2) << " | " << cells[0]
        << " |\n";
   }
+  if (!environment.empty())
+  {
+    EnvironmentSection(mesh, environment, rounds, roundFrames, md, csv);
+  }
   std::string lightList;
   for (int count : lightCounts)
   {
@@ -505,6 +656,7 @@ int main(int argc, char* argv[])
      << " --rounds " << rounds << " --round-frames " << roundFrames
      << (quick ? " --quick" : lightList) << (tessellation ? "" : " --no-tessellation")
      << (theta != 1002 ? " --theta " + std::to_string(theta) : "")
+     << (environment.empty() ? "" : " --environment " + environment)
      << "`. llvmpipe (Mesa, CPU rendering) under Xvfb, 2 cores; "
      << "1-minute load average " << Fixed(loadBefore, 2) << " before, " << Fixed(LoadAverage(), 2)
      << " after (other jobs share the machine: the three mappers' frames are interleaved so that "

@@ -80,7 +80,7 @@ endif()
 if(TARGET LocalIlluminationPhongAccuracy)
   add_executable(BenchPhongMapper BenchPhongMapper.cxx)
   target_link_libraries(BenchPhongMapper PRIVATE LocalIlluminationPhongAccuracy
-    LocalIllumination::Rendering VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
+    LocalIllumination::Rendering LocalIllumination::Filters LocalIllumination::IO VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
     VTK::CommonDataModel)
   localillumination_warnings(BenchPhongMapper)
   vtk_module_autoinit(TARGETS BenchPhongMapper MODULES VTK::RenderingOpenGL2)

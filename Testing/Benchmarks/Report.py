@@ -244,6 +244,35 @@ if spec16 and all16:
            "yes" if all16 / spec16 >= 1.5 else "no")
 else:
     missing("#5 mapper", sixteen, "no 16-light frames in PhongMapper.csv")
+
+# --- issue #14: the mirror-reflection term (PhongMapper.csv, table "environment") ---
+environment = {}
+for r in mapper:
+    if r["table"] == "environment":
+        environment.setdefault((r["mapper"], r["lights"]), []).append(float(r["ms"]))
+term_target = "mirror reflection: the term adds at most 10% to the 1-light frame (term on / plain <= 1.10)"
+term = environment.get(("term on", "1"))
+if term:
+    low, median, high = (quantile(term, q) for q in (0.25, 0.5, 0.75))
+    target("#14 reflection", term_target,
+           "ratio %s, interquartile range %s to %s over %d alternating rounds (16 lights: %s)" % (
+               fmt(median), fmt(low), fmt(high), len(term),
+               fmt(quantile(environment[("term on", "16")], 0.5)) if ("term on", "16") in environment else "n/a"),
+           "yes" if high <= 1.10 else "no" if low > 1.10 else "within noise")
+else:
+    missing("#14 reflection", term_target, "no environment rounds in PhongMapper.csv")
+for lights in ("1", "16"):
+    kr0_target = ("mirror reflection, %s light%s: nothing measurable with kr = 0 (environment present / plain "
+                  "within the control pair's range)" % (lights, "" if lights == "1" else "s"))
+    kr0, control = environment.get(("kr = 0", lights)), environment.get(("control", lights))
+    if kr0 and control:
+        median = quantile(kr0, 0.5)
+        lo, hi = min(control), max(control)
+        target("#14 reflection", kr0_target,
+               "ratio %s; two identical mappers in the same run: %s to %s" % (fmt(median), fmt(lo), fmt(hi)),
+               "yes" if lo <= median <= hi else "no")
+    else:
+        missing("#14 reflection", kr0_target, "no kr = 0 or control rounds in PhongMapper.csv")
 lines.append("")
 lines.append("The 1-light target is judged on the spread measured in the same run: BenchPhongMapper renders "
              "alternating rounds of the two mappers (which goes first alternates) and takes each round's ratio. "
