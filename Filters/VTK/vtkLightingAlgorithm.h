@@ -203,8 +203,8 @@ public:
    * The orientation of the environment of input port 1 or EnvironmentTexture
    * (the Renderer's environment uses the Renderer's EnvironmentUp and
    * EnvironmentRight): the environment's up (the top row of an
-   * equirectangular image, ParaView's Environment North) and right (its
-   * centre column, Environment East); right loses its component along up.
+   * equirectangular image) and right (the direction its centre column
+   * looks along); right loses its component along up.
    * Must be finite, up non-zero and right not parallel to it. Defaults:
    * (0, 1, 0) and (1, 0, 0), vtkRenderer's.
    */

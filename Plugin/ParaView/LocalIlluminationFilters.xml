@@ -80,8 +80,8 @@
           linear radiance, other unsigned integers are normalized to [0, 1];
           1 or 2 components are grey (the second, alpha, ignored), 4 are RGBA
           (alpha ignored). NaN and Inf texels count as 0 (with a warning).
-          Row 0 is straight down, the centre column is Environment East, the
-          top row Environment North; longitude wraps, the poles are clamped,
+          Row 0 is straight down, the centre column looks along Environment
+          Right, the top row along Environment Up; longitude wraps, the poles are clamped,
           bilinear between texel centres. A 3-D image, no scalars or more than
           4 components is an error. Default: none.
         </Documentation>
@@ -89,11 +89,11 @@
           <Optional />
         </Hints>
       </InputProperty>
-      <DoubleVectorProperty command="SetEnvironmentUp" default_values="0 1 0" name="EnvironmentUp" label="Environment North" number_of_elements="3">
-        <Documentation>The environment&#39;s up direction (the top row of the image), as the view&#39;s Environment North. Must be non-zero. Default: (0, 1, 0).</Documentation>
+      <DoubleVectorProperty command="SetEnvironmentUp" default_values="0 1 0" name="EnvironmentUp" label="Environment Up" number_of_elements="3">
+        <Documentation>The environment&#39;s up direction (the top row of the image), as vtkRenderer::EnvironmentUp (a ParaView 5.11 view keeps (0, 1, 0); its Environment North and East orient only OSPRay&#39;s path tracer). Must be non-zero. Default: (0, 1, 0).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty command="SetEnvironmentRight" default_values="1 0 0" name="EnvironmentRight" label="Environment East" number_of_elements="3">
-        <Documentation>The environment&#39;s east direction (the centre column of the image), as the view&#39;s Environment East; its component along Environment North is removed, so it must not be parallel to it. Default: (1, 0, 0).</Documentation>
+      <DoubleVectorProperty command="SetEnvironmentRight" default_values="1 0 0" name="EnvironmentRight" label="Environment Right" number_of_elements="3">
+        <Documentation>The direction the centre column of the image looks along, as vtkRenderer::EnvironmentRight (in a ParaView 5.11 view, what the Skybox Rotate camera manipulator turns about the up direction); its component along Environment Up is removed, so it must not be parallel to it. Default: (1, 0, 0).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty command="SetMaximumEnvironmentSize" default_values="0" name="MaximumEnvironmentSize" label="Maximum Environment Size" number_of_elements="1" panel_visibility="advanced">
         <IntRangeDomain min="0" name="range" />

@@ -60,8 +60,8 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
         <Documentation>
           Reflectivity kr = [KR KG KB] of the mirror reflection I = Phong + kr E(r_v): the view's
-          environment E (the Background texture when Background is Skybox, oriented by
-          Environment North and East) seen along the reflected view vector r_v = 2(n.v)n - v,
+          environment E (the Background texture when Background is Skybox, oriented as the
+          skybox is: up +Y, turned about it by the Skybox Rotate camera manipulator) seen along the reflected view vector r_v = 2(n.v)n - v,
           added before the clamp. Default: 0 0 0 (no reflection, no extra shader code).
         </Documentation>
       </DoubleVectorProperty>

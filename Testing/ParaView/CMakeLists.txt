@@ -29,6 +29,7 @@ li_add_pvbatch_test(PhongSurface TestPhongSurface.py)
 li_add_pvbatch_test(LightSpecularColor TestLightSpecularColor.py)
 # OpenDataFile on an EXR, and an EXR as the view's environment (the plugin's OpenImageIOTexture).
 li_add_pvbatch_test(EnvironmentTexture TestEnvironmentTexture.py)
+li_add_pvbatch_test(PhongSurfaceEnvironment TestPhongSurfaceEnvironment.py)
 
 # li_add_mpi_pvbatch_test(<name> <script> <ranks>...): mpiexec -np N pvbatch
 # <script> for each N, as ParaView.<name>.npN (label mpi). Skipped without mpiexec.

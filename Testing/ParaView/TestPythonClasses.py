@@ -20,7 +20,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkObjectBase  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkSphere  # noqa: E402
 from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
-from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight, vtkLightCollection, vtkProperty, vtkRenderer  # noqa: E402
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight, vtkLightCollection, vtkProperty, vtkRenderer, vtkTexture  # noqa: E402
 
 simple.LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False)
 
@@ -72,9 +72,11 @@ check(objects["vtkReflectionVectors"].GetComputeViewReflection() is True,
 SINGLE, DOUBLE, DEFAULT = 0, 1, 2  # vtkAlgorithm's precisions
 LIGHTING = {"Lights": None, "Renderer": None, "Camera": None, "EyePosition": (0.0, 0.0, 1.0),
             "EyeFocalPoint": (0.0, 0.0, 0.0), "EyeViewUp": (0.0, 1.0, 0.0), "ReportInvalid": False,
-            "ReuseOutputArrays": True}
+            "ReuseOutputArrays": True, "EnvironmentTexture": None, "EnvironmentUp": (0.0, 1.0, 0.0),
+            "EnvironmentRight": (1.0, 0.0, 0.0), "MaximumEnvironmentSize": 0}
 MAPPER = {"Shininess": -1.0, "SpecularModel": 0, "Interpolation": 0, "Clamp": True, "UseGlobalAmbient": False,
-          "GlobalAmbient": (0.0, 0.0, 0.0), "Specialization": True, "MaximumNumberOfLights": 64}
+          "GlobalAmbient": (0.0, 0.0, 0.0), "Specialization": True, "MaximumNumberOfLights": 64,
+          "Reflectivity": (0.0, 0.0, 0.0), "EnvironmentTexture": None, "MaximumEnvironmentSize": 0}
 # The documented properties and their documented defaults ("object": a default
 # object is created by the filter).
 DOCUMENTED = {
@@ -83,9 +85,11 @@ DOCUMENTED = {
                         "FlipNormals": False, "NonManifoldTraversal": True, "OutputPrecision": DEFAULT,
                         "ReportInvalid": False, "NumberOfThreads": 0},
     vtkReflectionVectors: dict(LIGHTING, ComputeReflection=True, ComputeNdotL=True, ComputeRdotV=True,
-                               ComputeViewReflection=False, OutputPrecision=DEFAULT),
+                               ComputeViewReflection=False, OutputPrecision=DEFAULT,
+                               GenerateEnvironmentColor=False),
     vtkPhongShading: dict(LIGHTING, Property="object", ShininessOverride=-1.0, GlobalAmbient=(0.0, 0.0, 0.0),
-                          SpecularModel=0, Clamp=True, TwoSided=False, GenerateUnsignedCharColors=False),
+                          SpecularModel=0, Clamp=True, TwoSided=False, GenerateUnsignedCharColors=False,
+                          Reflectivity=(0.0, 0.0, 0.0)),
     vtkImplicitNormals: {"ImplicitFunction": None, "FlipNormals": False, "ReportInvalid": False,
                          "OutputPrecision": DEFAULT},
     vtkPhongLobeSource: {"LightDirection": (1.0, 0.0, 1.0), "Normal": (0.0, 0.0, 1.0), "Shininess": 10.0,
@@ -97,7 +101,7 @@ DOCUMENTED = {
 # Clamped setters that are not vtkSetClampMacro (no GetXMinValue): their documented ranges.
 RANGES = {"MaximumNumberOfLights": (1, 64)}
 OBJECT_VALUES = {"Lights": vtkLightCollection, "Renderer": vtkRenderer, "Camera": vtkCamera,
-                 "Property": vtkProperty, "ImplicitFunction": vtkSphere}
+                 "Property": vtkProperty, "ImplicitFunction": vtkSphere, "EnvironmentTexture": vtkTexture}
 
 
 def own_pairs(cls):
@@ -187,7 +191,7 @@ def check_pairs(cls):
             set_(obj, name, low() - 1)
             check(get(obj, name) == low(), "%s.Set%s below %r clamps (got %r)" % (cls.__name__, name, low(),
                                                                                  get(obj, name)))
-            if high() < 1e30:
+            if high() < min(1e30, 2**31 - 1):  # no value above VTK_INT_MAX or VTK_DOUBLE_MAX to set
                 set_(obj, name, high() + 1)
                 check(get(obj, name) == high(), "%s.Set%s above %r clamps (got %r)" % (cls.__name__, name, high(),
                                                                                       get(obj, name)))

@@ -12,9 +12,11 @@
  * GPU and the CPU do the same arithmetic on the same texels.
  *
  * Conventions (ParaView 5.11's skybox, vtkPVRenderView with vtkSkybox):
- * - The frame: `up` (vtkRenderer::EnvironmentUp, ParaView's Environment
- *   North) and `right` (EnvironmentRight, Environment East), made orthonormal
- *   (right loses its component along up). A direction d is expressed in
+ * - The frame: `up` (vtkRenderer::EnvironmentUp) and `right`
+ *   (EnvironmentRight), made orthonormal (right loses its component along
+ *   up). A ParaView 5.11 view keeps up = +Y and turns right about it with its
+ *   Skybox Rotate camera manipulator; its Environment North/East properties
+ *   orient only OSPRay's path tracer. A direction d is expressed in
  *   environment coordinates as e = (d.(right x up), d.up, d.right):
  *   EnvironmentDirection. This is the skybox's (floorRight, floorPlane normal,
  *   floorFront) basis as ParaView sets it (FloorRight = right x up).
