@@ -20,8 +20,9 @@
         si_class="vtkSILightSpecularColorProperty" panel_widget="color_selector"
         label="Specular Color" number_of_elements="3">
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
-        <Documentation>Ls, used when Separate Specular Color is on (setting a new value turns that on).
-          Default: white.</Documentation>
+        <Documentation>Ls, used when Separate Specular Color is on. While it is off this follows
+          Diffuse Color (the colour the highlights then take), so setting any other colour, white
+          included, is a change and turns it on. Default: white (the default Diffuse Color).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
             property="SeparateSpecularColor" value="1" />

@@ -4,7 +4,9 @@
 # for distant, point and spot lights and two coloured lights, made with
 # AddLight(view=...) (the Light Inspector's proxy) and with CreateLight() from
 # Python; the old behaviour (a white specular colour that wins) fails that
-# comparison; setting Specular Color turns Separate Specular Color on and the
+# comparison; while the switch is off Specular Color reads the light's colour,
+# and setting another colour (white, the default, included) turns Separate
+# Specular Color on, setting the colour in use does not; the
 # colour survives a Diffuse Color change; unsetting it follows the light again;
 # a state saved before the switch existed (SpecularColorBeforeSwitch.pvsm, saved
 # by the plugin of commit 1149f8a: an orange scene light with Specular Color
@@ -97,8 +99,21 @@ for stem, make in scenes:
     check(equal, "%s: Phong Surface differs from Surface by %.0f/255 with the plugin's light fields untouched"
           % (stem, difference))
 
-# Setting Specular Color to a new value turns the switch on.
+# While the switch is off, Specular Color reads the colour in use, the
+# light's; setting another colour, white included (the property's default),
+# turns the switch on and is the colour used.
 set_lights([scene_light(inspector, False)])
+check(inspector.SeparateSpecularColor == 0 and numpy.allclose(list(inspector.SpecularColor), ORANGE),
+      "switch off: Specular Color reads the light's colour (%s)" % list(inspector.SpecularColor))
+inspector.SpecularColor = [1.0, 1.0, 1.0]
+check(inspector.SeparateSpecularColor == 1, "setting Specular Color to white turns Separate Specular Color on")
+check(numpy.allclose(inspector.GetClientSideObject().GetSpecularColor(), [1.0, 1.0, 1.0]),
+      "the white Specular Color set is the light's (%s)" % (inspector.GetClientSideObject().GetSpecularColor(),))
+inspector.SeparateSpecularColor = 0
+inspector.SpecularColor = list(ORANGE)  # the colour in use: changes nothing
+check(inspector.SeparateSpecularColor == 0, "setting the colour in use leaves the switch off")
+
+# Setting Specular Color to a new value turns the switch on.
 inspector.SpecularColor = [0.2, 0.4, 1.0]
 check(inspector.SeparateSpecularColor == 1, "setting Specular Color turns Separate Specular Color on")
 
@@ -121,9 +136,10 @@ check(difference == 0.0, "the set Specular Color survives a Diffuse Color change
 inspector.SeparateSpecularColor = 0
 equal, difference = phong_equals_surface("switched-off")
 check(equal, "Separate Specular Color off: Phong Surface differs from Surface by %.0f/255" % (difference))
-check(list(inspector.SpecularColor) == [1.0, 1.0, 1.0], "the Specular Color value is kept while the switch is off")
+check(numpy.allclose(list(inspector.SpecularColor), ORANGE),
+      "switched off, Specular Color follows the light's colour again (%s)" % list(inspector.SpecularColor))
 
-# A new state keeps the switch as saved (off here, with a non-default colour).
+# A new state keeps the switch as saved (off here, after a colour was set).
 inspector.SpecularColor = [0.2, 0.4, 1.0]
 inspector.SeparateSpecularColor = 0
 new_state = os.path.join(out_dir, "ParaView_LightSpecularColor.new.pvsm")
@@ -145,7 +161,8 @@ def loaded_light(path):
 view, light = loaded_light(new_state)
 if light is not None:
     check(light.SeparateSpecularColor == 0, "a new state keeps Separate Specular Color off")
-    check(numpy.allclose(list(light.SpecularColor), [0.2, 0.4, 1.0]), "a new state keeps the Specular Color value")
+    check(numpy.allclose(list(light.SpecularColor), light.DiffuseColor),
+          "a new state with the switch off: Specular Color reads the light's colour (%s)" % list(light.SpecularColor))
     check(numpy.allclose(light.GetClientSideObject().GetSpecularColor(), light.DiffuseColor),
           "switch off: the light's specular colour is its diffuse colour")
 del view, light

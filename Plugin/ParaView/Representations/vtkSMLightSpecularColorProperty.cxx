@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSMLightSpecularColorProperty.h"
 
+#include "vtkCommand.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVXMLElement.h"
 #include "vtkSMIntVectorProperty.h"
@@ -65,14 +66,22 @@ void vtkSMLightSpecularColorProperty::Modified()
 
 void vtkSMLightSpecularColorProperty::ResetToXMLDefaults()
 {
-  QuietGuard guard(this->Quiet);
-  this->Superclass::ResetToXMLDefaults();
+  {
+    QuietGuard guard(this->Quiet);
+    this->Superclass::ResetToXMLDefaults();
+  }
+  this->OnPropertyModified(nullptr, 0, const_cast<char*>(SwitchName())); // follows when off
 }
 
 bool vtkSMLightSpecularColorProperty::ResetToDomainDefaults(bool use_unchecked_values)
 {
-  QuietGuard guard(this->Quiet);
-  return this->Superclass::ResetToDomainDefaults(use_unchecked_values);
+  bool changed = false;
+  {
+    QuietGuard guard(this->Quiet);
+    changed = this->Superclass::ResetToDomainDefaults(use_unchecked_values);
+  }
+  this->OnPropertyModified(nullptr, 0, const_cast<char*>(SwitchName())); // follows when off
+  return changed;
 }
 
 int vtkSMLightSpecularColorProperty::LoadState(vtkPVXMLElement* element, vtkSMProxyLocator* loader)
@@ -95,7 +104,48 @@ int vtkSMLightSpecularColorProperty::ReadXMLAttributes(vtkSMProxy* parent, vtkPV
 {
   const int status = this->Superclass::ReadXMLAttributes(parent, element);
   this->Ready = true;
+  if (parent && !this->ObserverTag)
+  {
+    this->ObserverTag = parent->AddObserver(vtkCommand::PropertyModifiedEvent,
+      this,
+      &vtkSMLightSpecularColorProperty::OnPropertyModified);
+  }
   return status;
+}
+
+vtkSMLightSpecularColorProperty::~vtkSMLightSpecularColorProperty()
+{
+  if (vtkSMProxy* parent = this->GetParent()) // a weak pointer: null once the proxy is gone
+  {
+    parent->RemoveObserver(this->ObserverTag);
+  }
+}
+
+void vtkSMLightSpecularColorProperty::OnPropertyModified(vtkObject*, unsigned long, void* callData)
+{
+  const char* name = static_cast<const char*>(callData);
+  if (name && (std::strcmp(name, "DiffuseColor") == 0 || std::strcmp(name, SwitchName()) == 0))
+  {
+    vtkSMProxy* proxy = this->GetParent();
+    vtkSMIntVectorProperty* separate =
+      proxy ? vtkSMIntVectorProperty::SafeDownCast(proxy->GetProperty(SwitchName())) : nullptr;
+    if (separate && separate->GetNumberOfElements() == 1 && separate->GetElement(0) == 0)
+    {
+      this->FollowDiffuseColor();
+    }
+  }
+}
+
+void vtkSMLightSpecularColorProperty::FollowDiffuseColor()
+{
+  vtkSMProxy* proxy = this->GetParent();
+  vtkSMDoubleVectorProperty* diffuse =
+    proxy ? vtkSMDoubleVectorProperty::SafeDownCast(proxy->GetProperty("DiffuseColor")) : nullptr;
+  if (diffuse && diffuse->GetNumberOfElements() == 3 && this->GetNumberOfElements() == 3)
+  {
+    QuietGuard guard(this->Quiet);
+    this->SetElements(diffuse->GetElements());
+  }
 }
 
 void vtkSMLightSpecularColorProperty::PrintSelf(ostream& os, vtkIndent indent)

@@ -5,10 +5,14 @@
  *
  * A vtkSMDoubleVectorProperty (XML element LightSpecularColorProperty) that
  * turns its proxy's Separate Specular Color switch on when its value changes
- * (Light Inspector, Python), so a colour the user sets is the one used. (A set
- * to the value it already has sends no event: nothing changes.) Reset
- * to its default it leaves the switch alone. Loading a state leaves the switch
- * to the state, except for a state saved before the switch existed (no
+ * (Light Inspector, Python), so a colour the user sets is the one used. While
+ * the switch is off, its value follows the light's Diffuse Color (the colour
+ * the highlights then take, as vtkLight::SetColor sets both), so reading it
+ * tells the colour in use and setting any other colour is a change that turns
+ * the switch on; setting the colour it already has changes nothing, switch
+ * included, and the highlights look the same either way. Turning the switch
+ * off makes it follow again. Reset to its default it leaves the switch alone. Loading a state
+ * leaves the switch to the state, except for a state saved before the switch existed (no
  * SeparateSpecularColor in the light's element): there the saved Specular
  * Color was the one used, and it stays so (the switch is turned on).
  *
@@ -39,7 +43,7 @@ public:
 
 protected:
   vtkSMLightSpecularColorProperty() = default;
-  ~vtkSMLightSpecularColorProperty() override = default;
+  ~vtkSMLightSpecularColorProperty() override;
 
   int LoadState(vtkPVXMLElement* element, vtkSMProxyLocator* loader) override;
   int ReadXMLAttributes(vtkSMProxy* parent, vtkPVXMLElement* element) override;
@@ -49,9 +53,14 @@ private:
   void operator=(const vtkSMLightSpecularColorProperty&) = delete;
 
   void SetSwitch(int value);
+  /// The parent's PropertyModifiedEvent: follows Diffuse Color while the switch is off.
+  void OnPropertyModified(vtkObject* caller, unsigned long event, void* callData);
+  /// Copies Diffuse Color into this property, without touching the switch.
+  void FollowDiffuseColor();
 
-  bool Ready = false; // set after ReadXMLAttributes
-  bool Quiet = false; // loading a state or resetting
+  bool Ready = false;            // set after ReadXMLAttributes
+  bool Quiet = false;            // loading a state or resetting
+  unsigned long ObserverTag = 0; // on the parent proxy's PropertyModifiedEvent
 };
 
 #endif
