@@ -12,7 +12,7 @@ set(classes
 vtk_module_add_module(LocalIllumination::Filters
   CLASSES ${classes}
   HEADERS PhongMapping.h
-  SOURCES PhongMapping.cxx LightingInputs.cxx ArrayRecycler.cxx
-  PRIVATE_HEADERS ArrayRecycler.h CompositeLeaves.h LightingInputs.h NormalsOutput.h)
+  SOURCES PhongMapping.cxx LightingInputs.cxx ArrayRecycler.cxx SeamExchange.cxx
+  PRIVATE_HEADERS ArrayRecycler.h CompositeLeaves.h LightingInputs.h NormalsOutput.h SeamExchange.h)
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})

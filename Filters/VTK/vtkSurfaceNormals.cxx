@@ -3,6 +3,7 @@
 
 #include "ArrayRecycler.h"
 #include "NormalsOutput.h"
+#include "SeamExchange.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -14,6 +15,7 @@
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -242,6 +244,38 @@ void GatherPointData(vtkPointData* in,
     target->SetNumberOfTuples(0);
     target->InsertTuples(to, from, source);
   }
+}
+
+/**
+ * The cell data of the output: the input's, each triangle of a strip (output
+ * after the polygons, stripOfTriangle[i] its strip) getting its strip's.
+ */
+void CopyCellData(vtkPolyData* input,
+  vtkCellData* outCD,
+  const std::vector<vtkIdType>& stripOfTriangle)
+{
+  vtkCellData* inCD = input->GetCellData();
+  if (input->GetNumberOfStrips() == 0)
+  {
+    outCD->PassData(inCD);
+    return;
+  }
+  // Verts, lines and polygons keep their ids; each strip triangle copies its strip.
+  const vtkIdType firstStrip =
+    input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfPolys();
+  const vtkIdType numOutCells = firstStrip + static_cast<vtkIdType>(stripOfTriangle.size());
+  outCD->CopyAllocate(inCD, numOutCells);
+  vtkNew<vtkIdList> from;
+  vtkNew<vtkIdList> to;
+  from->SetNumberOfIds(numOutCells);
+  to->SetNumberOfIds(numOutCells);
+  for (vtkIdType i = 0; i < numOutCells; ++i)
+  {
+    from->SetId(i,
+      i < firstStrip ? i : firstStrip + stripOfTriangle[static_cast<std::size_t>(i - firstStrip)]);
+    to->SetId(i, i);
+  }
+  outCD->CopyData(inCD, from, to);
 }
 
 /**
@@ -638,15 +672,33 @@ struct vtkSurfaceNormals::Internals
   li::NormalsWorkspace Workspace;
   std::vector<BlockTopology> Blocks;
   li::Buffer<std::int64_t> Oriented; ///< scratch: the oriented connectivity
+  BlockTopology Seams;               ///< the piece with its ghost layer (not kept)
+};
+
+/// How Execute runs on one block.
+struct vtkSurfaceNormals::Run
+{
+  BlockTopology& cache;
+  /// Consistency and AutoOrientNormals apply (off: the cells come oriented).
+  bool orientation = true;
+  /// Add to NumberOfReusedTopologies, NumberOfReversedCells, NumberOfSplitPoints.
+  bool counters = true;
+  /// Receives the input point of each split output point (untouched if none).
+  li::Buffer<std::int64_t>* originalPoint = nullptr;
 };
 
 vtkStandardNewMacro(vtkSurfaceNormals);
+vtkCxxSetObjectMacro(vtkSurfaceNormals, Controller, vtkMultiProcessController);
 
 vtkSurfaceNormals::vtkSurfaceNormals()
   : Internal(new Internals)
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
-vtkSurfaceNormals::~vtkSurfaceNormals() = default;
+vtkSurfaceNormals::~vtkSurfaceNormals()
+{
+  this->SetController(nullptr);
+}
 
 const char* vtkSurfaceNormals::GetWeightingModeAsString()
 {
@@ -695,6 +747,12 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
   this->NumberOfReversedCells = 0;
   this->NumberOfSplitPoints = 0;
   this->NumberOfReusedTopologies = 0;
+  this->LastExchangeBytes = 0;
+  this->LastExchangeBytesTotal = 0;
+  this->LastExchangeBytesMax = 0;
+  this->LastSeamPoints = 0;
+  this->LastSeamNeighbors = 0;
+  this->LastGhostCells = 0;
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0], 0);
   vtkDataObject* outputObject = vtkDataObject::GetData(outputVector, 0);
 
@@ -707,7 +765,14 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
       return 0;
     }
     this->Internal->Blocks.resize(1);
-    const bool ok = this->Execute(input, output, 0, 0.0, 1.0);
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    using SDDP = vtkStreamingDemandDrivenPipeline;
+    const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+      ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+      : 1;
+    Run run{ this->Internal->Blocks[0] };
+    const int seams = this->ExecuteWithSeams(input, output, pieces);
+    const bool ok = seams < 0 ? this->Execute(input, output, run, 0.0, 1.0) : seams > 0;
     this->UpdateProgress(1.0);
     return ok ? 1 : 0;
   }
@@ -750,7 +815,8 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
     vtkNew<vtkPolyData> result;
     const double begin = static_cast<double>(block) / static_cast<double>(blocks);
     const double end = static_cast<double>(block + 1) / static_cast<double>(blocks);
-    if (!this->Execute(polyData, result, block, begin, end))
+    Run run{ this->Internal->Blocks[block] };
+    if (!this->Execute(polyData, result, run, begin, end))
     {
       return 0;
     }
@@ -766,7 +832,7 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
 
 bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   vtkPolyData* output,
-  std::size_t block,
+  Run& run,
   double progressBegin,
   double progressEnd)
 {
@@ -785,14 +851,12 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   const vtkIdType numPoints = input->GetNumberOfPoints();
   const vtkIdType numVerts = input->GetNumberOfVerts();
   const vtkIdType numLines = input->GetNumberOfLines();
-  const vtkIdType numPolys = input->GetNumberOfPolys();
-  const vtkIdType numStrips = input->GetNumberOfStrips();
   const vtkIdType firstPoly = numVerts + numLines;
   vtkSmartPointer<vtkPoints> points = FloatOrDoublePoints(input);
-  BlockTopology& cache = this->Internal->Blocks[block];
+  BlockTopology& cache = run.cache;
   if (cache.Matches(input))
   {
-    ++this->NumberOfReusedTopologies;
+    this->NumberOfReusedTopologies += run.counters ? 1 : 0;
   }
   else
   {
@@ -811,9 +875,9 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
       << " lines): there is no surface to take normals of; every \"Normals\" tuple is (0, 0, 0).");
   }
 
-  const bool wantTopology = numOutPolys > 0 &&
-    ((this->Splitting && this->ComputePointNormals) || this->Consistency ||
-      this->AutoOrientNormals);
+  const bool orientation = run.orientation && (this->Consistency || this->AutoOrientNormals);
+  const bool wantTopology =
+    numOutPolys > 0 && ((this->Splitting && this->ComputePointNormals) || orientation);
   if (wantTopology && !li::PolygonTopology::Fits(static_cast<std::size_t>(numPoints), cache.cells))
   {
     vtkErrorMacro("The mesh has " << numPoints << " points and " << cache.cells.connectivity.size()
@@ -830,8 +894,8 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   settings.cellNormals = this->ComputeCellNormals;
   settings.splitting = this->Splitting;
   settings.featureAngle = this->FeatureAngle;
-  settings.consistency = this->Consistency;
-  settings.autoOrient = this->AutoOrientNormals;
+  settings.consistency = run.orientation && this->Consistency;
+  settings.autoOrient = run.orientation && this->AutoOrientNormals;
   settings.flip = this->FlipNormals;
   settings.nonManifoldTraversal = this->NonManifoldTraversal;
   settings.reportInvalid = this->ReportInvalid;
@@ -844,7 +908,7 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   const bool doubleNormals = this->OutputPrecision == DOUBLE_PRECISION ||
     (this->OutputPrecision == DEFAULT_PRECISION && doublePoints);
   BlockResult result;
-  const auto run = [&](auto pointTag, auto normalTag)
+  const auto runStages = [&](auto pointTag, auto normalTag)
   {
     using P = decltype(pointTag);
     using N = decltype(normalTag);
@@ -857,8 +921,9 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
       progress);
     return stages.Run(result);
   };
-  const bool ok = doublePoints ? (doubleNormals ? run(double{}, double{}) : run(double{}, float{}))
-                               : (doubleNormals ? run(float{}, double{}) : run(float{}, float{}));
+  const bool ok = doublePoints
+    ? (doubleNormals ? runStages(double{}, double{}) : runStages(double{}, float{}))
+    : (doubleNormals ? runStages(float{}, double{}) : runStages(float{}, float{}));
   if (result.outOfMemory)
   {
     vtkErrorMacro("Out of memory: an output array of " << numPoints << " points or " << numOutCells
@@ -888,33 +953,17 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   else
   {
     GatherPointData(input->GetPointData(), outPD, result.originalPoint, settings.threads);
-    this->NumberOfSplitPoints += static_cast<vtkIdType>(result.originalPoint.size()) - numPoints;
-  }
-  vtkCellData* inCD = input->GetCellData();
-  vtkCellData* outCD = output->GetCellData();
-  if (numStrips == 0)
-  {
-    outCD->PassData(inCD);
-  }
-  else
-  {
-    // Verts, lines and polygons keep their ids; each strip triangle copies its strip.
-    outCD->CopyAllocate(inCD, numOutCells);
-    vtkNew<vtkIdList> from;
-    vtkNew<vtkIdList> to;
-    from->SetNumberOfIds(numOutCells);
-    to->SetNumberOfIds(numOutCells);
-    const vtkIdType firstStrip = firstPoly + numPolys;
-    for (vtkIdType i = 0; i < numOutCells; ++i)
+    if (run.counters)
     {
-      from->SetId(i,
-        i < firstStrip
-          ? i
-          : firstStrip + cache.stripOfTriangle[static_cast<std::size_t>(i - firstStrip)]);
-      to->SetId(i, i);
+      this->NumberOfSplitPoints += static_cast<vtkIdType>(result.originalPoint.size()) - numPoints;
     }
-    outCD->CopyData(inCD, from, to);
+    if (run.originalPoint)
+    {
+      *run.originalPoint = std::move(result.originalPoint);
+    }
   }
+  vtkCellData* outCD = output->GetCellData();
+  CopyCellData(input, outCD, cache.stripOfTriangle);
   if (result.pointNormals)
   {
     li::vtk::detail::SetNormalsKeepingPrevious(outPD, result.pointNormals);
@@ -933,7 +982,10 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   }
 
   // --- Report
-  this->NumberOfReversedCells += static_cast<vtkIdType>(result.reversedCells);
+  if (run.counters)
+  {
+    this->NumberOfReversedCells += static_cast<vtkIdType>(result.reversedCells);
+  }
   const li::NormalsStatistics& statistics =
     this->ComputePointNormals ? result.pointStatistics : result.faceStatistics;
   this->NumberOfDegenerateCells += static_cast<vtkIdType>(statistics.degenerateFaces);
@@ -963,6 +1015,370 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   return true;
 }
 
+namespace
+{
+/// Tuples `ids` of `source` (a standard-layout array) in a new array of its type.
+vtkSmartPointer<vtkDataArray> SubsetTuples(vtkDataArray* source, const std::vector<vtkIdType>& ids)
+{
+  vtkSmartPointer<vtkDataArray> subset = vtkSmartPointer<vtkDataArray>::Take(source->NewInstance());
+  subset->SetName(source->GetName());
+  subset->SetNumberOfComponents(source->GetNumberOfComponents());
+  subset->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
+  const std::size_t bytes = static_cast<std::size_t>(source->GetNumberOfComponents()) *
+    static_cast<std::size_t>(source->GetDataTypeSize());
+  const auto* from = static_cast<const unsigned char*>(source->GetVoidPointer(0));
+  auto* to = static_cast<unsigned char*>(subset->GetVoidPointer(0));
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    std::memcpy(to + i * bytes, from + static_cast<std::size_t>(ids[i]) * bytes, bytes);
+  }
+  return subset;
+}
+
+/// The first n tuples of `source`.
+vtkSmartPointer<vtkDataArray> FirstTuples(vtkDataArray* source, vtkIdType n)
+{
+  std::vector<vtkIdType> ids(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    ids[static_cast<std::size_t>(i)] = i;
+  }
+  return SubsetTuples(source, ids);
+}
+
+/// A 64-bit cell array of the given layout.
+vtkSmartPointer<vtkCellArray> NewCells(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& connectivity)
+{
+  vtkNew<vtkTypeInt64Array> o;
+  vtkNew<vtkTypeInt64Array> c;
+  o->SetNumberOfValues(static_cast<vtkIdType>(offsets.size()));
+  c->SetNumberOfValues(static_cast<vtkIdType>(connectivity.size()));
+  std::copy(offsets.begin(), offsets.end(), o->GetPointer(0));
+  std::copy(connectivity.begin(), connectivity.end(), c->GetPointer(0));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(o, c);
+  return cells;
+}
+} // namespace
+
+int vtkSurfaceNormals::ExecuteWithSeams(vtkPolyData* input, vtkPolyData* output, int pieces)
+{
+  const bool anyNormals = this->ComputePointNormals || this->ComputeCellNormals;
+  // Cell normals alone, without orientation, are the same in every piece.
+  const bool needed =
+    anyNormals && (this->ComputePointNormals || this->Consistency) && !this->AutoOrientNormals;
+  if (!this->SeamExchange || !needed || pieces <= 1)
+  {
+    return -1;
+  }
+  vtkMultiProcessController* controller = this->Controller;
+  if (!controller || controller->GetNumberOfProcesses() <= 1)
+  {
+    if (!input->HasAnyGhostCells() && input->GetNumberOfCells() > 0)
+    {
+      vtkWarningMacro("The pipeline asks for " << pieces
+                                               << " pieces, but there is no controller of more "
+                                                  "than one process to match their seams with: "
+                                                  "the normals at the piece boundaries miss the "
+                                                  "other pieces' polygons. Add a Ghost Cells "
+                                                  "Generator before Surface Normals (or run "
+                                                  "under MPI).");
+    }
+    return -1;
+  }
+
+  // One collective decision: every process exchanges, or none does.
+  BlockTopology& cache = this->Internal->Blocks[0];
+  const bool reused = cache.Matches(input);
+  if (!reused)
+  {
+    cache.Reset(input);
+  }
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  const bool empty = numPoints == 0 && cache.cells.Size() == 0;
+  vtkDataArray* pointIds = input->GetPointData()->GetGlobalIds();
+  vtkDataArray* cellIds = input->GetCellData()->GetGlobalIds();
+  // [no ghost cells, fits the topology, global point ids, global cell ids]
+  long long local[4] = { input->HasAnyGhostCells() ? 0 : 1,
+    li::PolygonTopology::Fits(static_cast<std::size_t>(numPoints), cache.cells) ? 1 : 0,
+    (empty || pointIds) ? 1 : 0,
+    (empty || cellIds) ? 1 : 0 };
+  long long global[4] = { 0, 0, 0, 0 };
+  controller->AllReduce(local, global, 4, vtkCommunicator::MIN_OP);
+  if (!global[0] || !global[1])
+  {
+    if (!reused)
+    {
+      cache.numberOfPoints = -1; // Execute starts afresh (and counts no reuse)
+    }
+    return -1; // ghost cells somewhere: they are used as before (or a piece is too large)
+  }
+  if (reused)
+  {
+    ++this->NumberOfReusedTopologies;
+  }
+  const std::function<bool(double)> progress = [&](double f)
+  {
+    this->UpdateProgress(0.9 * f);
+    return !this->CheckAbort();
+  };
+
+  // --- The piece's edges and local orientation (kept in the block's cache)
+  vtkSmartPointer<vtkPoints> points = FloatOrDoublePoints(input);
+  const std::size_t numPolys = cache.cells.Size();
+  const unsigned threads = li::ResolveThreads(static_cast<unsigned>(this->NumberOfThreads),
+    numPolys,
+    static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
+  if (!cache.hasTopology)
+  {
+    cache.topology.Build(static_cast<std::size_t>(numPoints), cache.cells, threads);
+    cache.hasTopology = true;
+  }
+  const int traversal = this->NonManifoldTraversal ? 1 : 0;
+  if (this->Consistency && (cache.traversal != traversal || cache.component.size() != numPolys))
+  {
+    cache.traversal = traversal;
+    cache.reversed.assign(numPolys, 0);
+    cache.component.assign(numPolys, 0);
+    cache.orientation = li::OrientConsistently(
+      cache.topology, this->NonManifoldTraversal, cache.reversed, cache.component);
+  }
+
+  // --- The ghost layer and the orientation across the processes
+  li::vtk::detail::SeamInput seamInput;
+  seamInput.controller = controller;
+  seamInput.topology = &cache.topology;
+  seamInput.points = points;
+  seamInput.pointIds = global[2] ? pointIds : nullptr;
+  std::vector<std::int64_t> polygonIds;
+  if (this->Consistency)
+  {
+    seamInput.reversed = cache.reversed;
+    seamInput.component = cache.component;
+    seamInput.components = cache.orientation.components;
+    if (global[3] && cellIds)
+    {
+      const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
+      const vtkIdType numInputPolys = input->GetNumberOfPolys();
+      polygonIds.resize(numPolys);
+      for (std::size_t i = 0; i < numPolys; ++i)
+      {
+        const auto id = static_cast<vtkIdType>(i);
+        const vtkIdType cell = id < numInputPolys ? firstPoly + id
+                                                  : firstPoly + numInputPolys +
+            cache.stripOfTriangle[i - static_cast<std::size_t>(numInputPolys)];
+        polygonIds[i] = static_cast<std::int64_t>(cellIds->GetComponent(cell, 0));
+      }
+      seamInput.cellIds = polygonIds;
+    }
+  }
+  seamInput.nonManifoldTraversal = this->NonManifoldTraversal;
+  li::vtk::detail::SeamResult seams;
+  li::vtk::detail::ExchangeSeams(seamInput, seams);
+  ++this->NumberOfExchanges;
+  this->LastExchangeBytes = seams.bytesSent + seams.bytesReceived;
+  this->LastSeamPoints = static_cast<vtkIdType>(seams.seamPoints);
+  this->LastSeamNeighbors = seams.neighbors;
+  this->LastGhostCells = static_cast<vtkIdType>(seams.ghostOffsets.size() - 1);
+  {
+    // The traffic of all processes, so that process 0 (ParaView's
+    // information properties) can tell it.
+    const long long bytes[2] = { this->LastExchangeBytes, this->LastExchangeBytes };
+    long long sum[2] = { 0, 0 };
+    long long max[2] = { 0, 0 };
+    controller->AllReduce(bytes, sum, 1, vtkCommunicator::SUM_OP);
+    controller->AllReduce(bytes + 1, max + 1, 1, vtkCommunicator::MAX_OP);
+    this->LastExchangeBytesTotal = static_cast<vtkIdType>(sum[0]);
+    this->LastExchangeBytesMax = static_cast<vtkIdType>(max[1]);
+  }
+  if (seams.unmatchedProcesses > 0 && controller->GetLocalProcessId() == 0)
+  {
+    vtkWarningMacro(<< seams.unmatchedProcesses << " of " << seams.processesWithCells
+                    << " processes with polygons have piece boundaries whose points match no "
+                       "other process's points (by "
+                    << (seamInput.pointIds ? "global point id" : "exact coordinates")
+                    << "): their seams cannot be completed and the normals there miss the "
+                       "neighbouring polygons. Give the pieces shared points (global point ids, "
+                       "or the same coordinates), or add a Ghost Cells Generator before Surface "
+                       "Normals.");
+  }
+  if (!progress(0.2))
+  {
+    return 1;
+  }
+
+  // --- The piece with its ghost layer, oriented
+  const auto numOwn = static_cast<std::size_t>(numPoints);
+  const std::size_t numGhostPoints = seams.ghostPoints.size() / 3;
+  auto extendedPoints = vtkSmartPointer<vtkPoints>::New();
+  extendedPoints->SetDataType(points ? points->GetDataType() : VTK_FLOAT);
+  extendedPoints->SetNumberOfPoints(static_cast<vtkIdType>(numOwn + numGhostPoints));
+  for (std::size_t p = 0; p < numOwn; ++p)
+  {
+    extendedPoints->SetPoint(
+      static_cast<vtkIdType>(p), points->GetPoint(static_cast<vtkIdType>(p)));
+  }
+  for (std::size_t p = 0; p < numGhostPoints; ++p)
+  {
+    extendedPoints->SetPoint(static_cast<vtkIdType>(numOwn + p), &seams.ghostPoints[3 * p]);
+  }
+  std::vector<std::int64_t> offsets(cache.cells.offsets.begin(), cache.cells.offsets.end());
+  if (offsets.empty())
+  {
+    offsets.push_back(0);
+  }
+  std::vector<std::int64_t> connectivity = seams.reversed.empty()
+    ? std::vector<std::int64_t>(cache.cells.connectivity.begin(), cache.cells.connectivity.end())
+    : li::ReverseCells(cache.cells, seams.reversed);
+  const auto ownCorners = static_cast<std::int64_t>(connectivity.size());
+  for (std::size_t g = 1; g < seams.ghostOffsets.size(); ++g)
+  {
+    offsets.push_back(ownCorners + seams.ghostOffsets[g]);
+  }
+  connectivity.insert(
+    connectivity.end(), seams.ghostConnectivity.begin(), seams.ghostConnectivity.end());
+  vtkNew<vtkPolyData> extended;
+  extended->SetPoints(extendedPoints);
+  extended->SetVerts(input->GetVerts());
+  extended->SetLines(input->GetLines());
+  extended->SetPolys(NewCells(offsets, connectivity));
+
+  // --- Normals of the extended piece, orientation fixed
+  vtkNew<vtkPolyData> full;
+  li::Buffer<std::int64_t> originalPoint;
+  Run run{ this->Internal->Seams };
+  run.orientation = false;
+  run.counters = false;
+  run.originalPoint = &originalPoint;
+  const bool executed = this->Execute(extended, full, run, 0.2 * 0.9, 0.9);
+  this->Internal->Seams = BlockTopology(); // the extended piece changes every time: not kept
+  if (!executed)
+  {
+    return 0;
+  }
+  if (!full->GetPoints() && numPoints > 0)
+  {
+    return 1; // aborted
+  }
+
+  // --- The piece's own cells, points and split points
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const vtkIdType numOutCells = firstPoly + static_cast<vtkIdType>(numPolys);
+  const std::size_t numExtended = numOwn + numGhostPoints;
+  std::vector<std::int64_t> outOffsets;
+  std::vector<std::int64_t> outConnectivity;
+  const li::PolygonCells fullCells = ViewCells(full->GetPolys(), outOffsets, outConnectivity);
+  std::vector<vtkIdType> keptPoints(numOwn);
+  for (std::size_t p = 0; p < numOwn; ++p)
+  {
+    keptPoints[p] = static_cast<vtkIdType>(p);
+  }
+  std::vector<std::int64_t> newId;
+  const std::size_t ownEnd =
+    numPolys > 0 ? static_cast<std::size_t>(fullCells.offsets[numPolys]) : 0;
+  if (!originalPoint.empty())
+  {
+    newId.assign(originalPoint.size(), -1);
+    for (std::size_t k = 0; k < ownEnd; ++k)
+    {
+      const auto p = static_cast<std::size_t>(fullCells.connectivity[k]);
+      if (p >= numExtended && newId[p] < 0)
+      {
+        newId[p] = 0; // marked; numbered below in point order
+      }
+    }
+    for (std::size_t p = numExtended; p < originalPoint.size(); ++p)
+    {
+      if (newId[p] == 0)
+      {
+        newId[p] = static_cast<std::int64_t>(keptPoints.size());
+        keptPoints.push_back(static_cast<vtkIdType>(p));
+      }
+    }
+  }
+  const std::size_t keptSplit = keptPoints.size() - numOwn;
+  const std::size_t reversedCells = static_cast<std::size_t>(
+    std::count(seams.reversed.begin(), seams.reversed.end(), std::uint8_t(1)));
+  this->NumberOfSplitPoints += static_cast<vtkIdType>(keptSplit);
+  this->NumberOfReversedCells +=
+    static_cast<vtkIdType>(this->FlipNormals ? numPolys - reversedCells : reversedCells);
+
+  if (keptSplit == 0)
+  {
+    output->SetPoints(points);
+  }
+  else
+  {
+    auto outPoints = vtkSmartPointer<vtkPoints>::New();
+    outPoints->SetData(SubsetTuples(full->GetPoints()->GetData(), keptPoints));
+    output->SetPoints(outPoints);
+  }
+  output->SetVerts(input->GetVerts());
+  output->SetLines(input->GetLines());
+  if (numPolys > 0)
+  {
+    const bool same =
+      keptSplit == 0 && reversedCells == 0 && !this->FlipNormals && input->GetNumberOfStrips() == 0;
+    if (same)
+    {
+      output->SetPolys(input->GetPolys());
+    }
+    else
+    {
+      std::vector<std::int64_t> polyOffsets(
+        fullCells.offsets.begin(), fullCells.offsets.begin() + static_cast<long>(numPolys) + 1);
+      std::vector<std::int64_t> polyConnectivity(
+        fullCells.connectivity.begin(), fullCells.connectivity.begin() + static_cast<long>(ownEnd));
+      for (auto& p : polyConnectivity)
+      {
+        if (p >= static_cast<std::int64_t>(numExtended))
+        {
+          p = newId[static_cast<std::size_t>(p)];
+        }
+      }
+      output->SetPolys(NewCells(polyOffsets, polyConnectivity));
+    }
+  }
+  output->GetFieldData()->PassData(input->GetFieldData());
+  vtkPointData* outPD = output->GetPointData();
+  if (keptSplit == 0)
+  {
+    outPD->PassData(input->GetPointData());
+  }
+  else
+  {
+    li::Buffer<std::int64_t> from(keptPoints.size());
+    for (std::size_t i = 0; i < keptPoints.size(); ++i)
+    {
+      from[i] = originalPoint[static_cast<std::size_t>(keptPoints[i])];
+    }
+    GatherPointData(input->GetPointData(), outPD, from, threads);
+  }
+  vtkCellData* outCD = output->GetCellData();
+  CopyCellData(input, outCD, cache.stripOfTriangle);
+  vtkPointData* fullPD = full->GetPointData();
+  vtkCellData* fullCD = full->GetCellData();
+  if (vtkDataArray* normals = fullPD->GetNormals())
+  {
+    li::vtk::detail::SetNormalsKeepingPrevious(outPD, SubsetTuples(normals, keptPoints));
+    if (vtkDataArray* mask = fullPD->GetArray("InvalidNormals"))
+    {
+      outPD->AddArray(SubsetTuples(mask, keptPoints));
+    }
+  }
+  if (vtkDataArray* normals = fullCD->GetNormals())
+  {
+    li::vtk::detail::SetNormalsKeepingPrevious(outCD, FirstTuples(normals, numOutCells));
+    if (vtkDataArray* mask = fullCD->GetArray("InvalidNormals"))
+    {
+      outCD->AddArray(FirstTuples(mask, numOutCells));
+    }
+  }
+  progress(1.0);
+  return 1;
+}
+
 void vtkSurfaceNormals::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -983,4 +1399,13 @@ void vtkSurfaceNormals::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfReversedCells: " << this->NumberOfReversedCells << "\n";
   os << indent << "NumberOfSplitPoints: " << this->NumberOfSplitPoints << "\n";
   os << indent << "NumberOfReusedTopologies: " << this->NumberOfReusedTopologies << "\n";
+  os << indent << "SeamExchange: " << this->SeamExchange << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "NumberOfExchanges: " << this->NumberOfExchanges << "\n";
+  os << indent << "LastExchangeBytes: " << this->LastExchangeBytes << "\n";
+  os << indent << "LastExchangeBytesTotal: " << this->LastExchangeBytesTotal << "\n";
+  os << indent << "LastExchangeBytesMax: " << this->LastExchangeBytesMax << "\n";
+  os << indent << "LastSeamPoints: " << this->LastSeamPoints << "\n";
+  os << indent << "LastSeamNeighbors: " << this->LastSeamNeighbors << "\n";
+  os << indent << "LastGhostCells: " << this->LastGhostCells << "\n";
 }

@@ -56,10 +56,47 @@
  * than requested from it (RequestUpdateExtent), so a partitioned mesh gets the
  * normals of the whole mesh at every non-ghost point. Ghost cells and points
  * are kept in the output with their vtkGhostType flags, as other VTK filters
- * do. (Consistency and AutoOrientNormals work per piece: a partitioned mesh
- * must come consistently oriented for its pieces to agree.) In ParaView
- * 5.11, RedistributeDataSet and Extract Surface provide no ghost cells even
- * when asked: add a Ghost Cells Generator to such pipelines.
+ * do.
+ *
+ * Distributed without ghost cells (in ParaView 5.11, RedistributeDataSet and
+ * Extract Surface provide none even when asked), a vtkPolyData input is made
+ * partition-independent by the filter itself (SeamExchange, on by default):
+ * when the pipeline asks for several pieces, Controller has more than one
+ * process and no process's input has a ghost cell, the processes
+ * 1. match the points of their pieces' boundary edges with the other
+ *    processes' (by global point ids when every process has them, else by
+ *    exact coordinates; only boundary points inside the other process's
+ *    bounding box travel),
+ * 2. send each other the polygons around the shared points (one ring: every
+ *    polygon at the point, so point normals and the splitting decision there
+ *    are complete) with their points, kept as a ghost layer during the
+ *    computation only, and
+ * 3. with Consistency, agree on the orientation of every connected piece
+ *    across the processes: each process orients its piece, the relations
+ *    (agree or disagree) of the polygons on either side of the seams are
+ *    gathered by every process, and each global piece keeps the orientation
+ *    of its seed: the polygon of lowest global cell id (vtkGlobalIds of the
+ *    cell data, e.g. RedistributeDataSet's GenerateGlobalCellIds) when every
+ *    process has them, which is the serial answer for a mesh read whole and
+ *    redistributed, else the lowest (process rank, local polygon id).
+ * The output is then exactly the input's cells, the input's points and the
+ * split points of the input's cells, with the input's arrays: no ghost cell
+ * or point is added, and a seam point appears in each piece that has it,
+ * with the same normal. The bytes moved (LastExchangeBytes) are a few
+ * hundred per seam point. One warning (on process 0) says when a process's
+ * boundary matched no other process's points, and one when the pipeline asks
+ * for several pieces with no controller of more than one process: add a
+ * Ghost Cells Generator (or shared points) then. Every process must execute
+ * the filter together, as ParaView's pipelines do (a standalone program
+ * updating pieces on some processes only sets SeamExchange off or Controller
+ * to nullptr). Not covered by the exchange: composite inputs, and
+ * AutoOrientNormals (both work per piece as before: with AutoOrientNormals or
+ * a composite input, a partitioned mesh must come with ghost cells, or
+ * consistently oriented, for its pieces to agree); with
+ * NonManifoldTraversal off, an edge that is non-manifold only across
+ * processes is crossed like a manifold one. The degenerate polygons and
+ * points without a normal that the warnings count include those of the ghost
+ * layer.
  *
  * Nothing is computed that the output does not need: no polygon normals or
  * topology unless cell normals, splitting or orientation ask for them, no
@@ -95,6 +132,8 @@
 #include "vtkPolyData.h" // for GetOutput
 
 #include <memory> // for std::unique_ptr
+
+class vtkMultiProcessController;
 
 class LOCALILLUMINATIONFILTERS_EXPORT vtkSurfaceNormals : public vtkPassInputTypeAlgorithm
 {
@@ -296,6 +335,48 @@ public:
   vtkGetMacro(NumberOfReusedTopologies, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Make a distributed mesh's normals partition-independent without ghost
+   * cells: when the pipeline asks for several pieces, Controller has more
+   * than one process and no process's input has ghost cells, the processes
+   * exchange one ring of polygons around their shared boundary points and
+   * agree on the orientation of the connected pieces (see the class
+   * comment). Off: each piece is computed alone. Default: true.
+   */
+  vtkSetMacro(SeamExchange, bool);
+  vtkGetMacro(SeamExchange, bool);
+  vtkBooleanMacro(SeamExchange, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The processes that the seam exchange runs over. Default:
+   * vtkMultiProcessController::GetGlobalController() at construction
+   * (nullptr when there is none); nullptr: no exchange.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /**
+   * The seam exchange of the last execution on this process: bytes sent plus
+   * bytes received (0 when no exchange ran), the same summed over the
+   * processes and its maximum over them (the same on every process), points
+   * of this piece that another process has, processes it shares them with,
+   * polygons received as the ghost layer. NumberOfExchanges counts the
+   * executions that ran the exchange since the filter was created.
+   */
+  vtkGetMacro(LastExchangeBytes, vtkIdType);
+  vtkGetMacro(LastExchangeBytesTotal, vtkIdType);
+  vtkGetMacro(LastExchangeBytesMax, vtkIdType);
+  vtkGetMacro(LastSeamPoints, vtkIdType);
+  vtkGetMacro(LastSeamNeighbors, int);
+  vtkGetMacro(LastGhostCells, vtkIdType);
+  vtkGetMacro(NumberOfExchanges, vtkIdType);
+  ///@}
+
 protected:
   vtkSurfaceNormals();
   ~vtkSurfaceNormals() override;
@@ -304,13 +385,20 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Normals of block `block` (0 for a polydata input); progress is mapped
-  /// into [progressBegin, progressEnd].
+  /// How Execute runs on one block: its topology cache, and what applies.
+  struct Run;
+
+  /// Normals of one block; progress is mapped into [progressBegin, progressEnd].
   bool Execute(vtkPolyData* input,
     vtkPolyData* output,
-    std::size_t block,
+    Run& run,
     double progressBegin,
     double progressEnd);
+
+  /// The seam exchange and the normals of the piece with its ghost layer:
+  /// 1 done, 0 failed, -1 not applicable (Execute runs as without it).
+  /// Collective over Controller once it reaches its first exchange.
+  int ExecuteWithSeams(vtkPolyData* input, vtkPolyData* output, int pieces);
 
   int WeightingMode = MAX;
   bool ComputePointNormals = true;
@@ -324,12 +412,21 @@ protected:
   int OutputPrecision = DEFAULT_PRECISION;
   bool ReportInvalid = false;
   int NumberOfThreads = 0;
+  bool SeamExchange = true;
+  vtkMultiProcessController* Controller = nullptr;
 
   vtkIdType NumberOfDegenerateCells = 0;
   vtkIdType NumberOfPointsWithoutNormal = 0;
   vtkIdType NumberOfReversedCells = 0;
   vtkIdType NumberOfSplitPoints = 0;
   vtkIdType NumberOfReusedTopologies = 0;
+  vtkIdType LastExchangeBytes = 0;
+  vtkIdType LastExchangeBytesTotal = 0;
+  vtkIdType LastExchangeBytesMax = 0;
+  vtkIdType LastSeamPoints = 0;
+  int LastSeamNeighbors = 0;
+  vtkIdType LastGhostCells = 0;
+  vtkIdType NumberOfExchanges = 0;
 
 private:
   /// The kernel's scratch memory and, per block, the topology of the last

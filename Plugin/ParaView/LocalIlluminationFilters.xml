@@ -219,6 +219,30 @@
         <IntRangeDomain min="0" max="254" name="range" />
         <Documentation>Threads of every stage (topology, orientation, polygon and point normals, splitting, output); 0 uses VTK's SMP thread count, at most one thread per 32768 polygons. Results are bit-identical for any value. At most 254. Default: 0.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetSeamExchange" default_values="1" name="SeamExchange" label="Seam Exchange" number_of_elements="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>In parallel (MPI), when the input has no ghost cells: the processes exchange the polygons around their shared boundary points and agree on the orientation, so the normals equal the serial ones without a Ghost Cells Generator. With ghost cells the filter uses them and exchanges nothing. Default: on.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty command="GetLastExchangeBytes" name="LastExchangeBytes" number_of_elements="1" default_values="0" information_only="1" panel_visibility="never">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Bytes the first process sent and received in the last seam exchange (0: none ran).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastExchangeBytesTotal" name="LastExchangeBytesTotal" number_of_elements="1" default_values="0" information_only="1" panel_visibility="never">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Bytes sent and received in the last seam exchange, summed over the processes.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastExchangeBytesMax" name="LastExchangeBytesMax" number_of_elements="1" default_values="0" information_only="1" panel_visibility="never">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Bytes sent and received in the last seam exchange by the process that moved the most.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetLastSeamPoints" name="LastSeamPoints" number_of_elements="1" default_values="0" information_only="1" panel_visibility="never">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Points of the first process's piece that another process has (last execution).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty command="GetNumberOfExchanges" name="NumberOfExchanges" number_of_elements="1" default_values="0" information_only="1" panel_visibility="never">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Executions that ran the seam exchange (first process).</Documentation>
+      </IdTypeVectorProperty>
       <Hints>
         <ShowInMenu category="Local Illumination" />
       </Hints>

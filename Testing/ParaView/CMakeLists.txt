@@ -41,7 +41,7 @@ function(li_add_mpi_pvbatch_test name script)
       COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_MPIEXEC} --allow-run-as-root --oversubscribe
         -np ${ranks} ${LOCALILLUMINATION_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
     set_tests_properties(ParaView.${name}.np${ranks} PROPERTIES
-      ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images"
+      ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images;LOCALILLUMINATION_REAL_MESHES=${LOCALILLUMINATION_REAL_MESHES}"
       FIXTURES_REQUIRED Xvfb
       LABELS "paraview;mpi"
       PROCESSORS ${ranks}
@@ -51,6 +51,9 @@ endfunction()
 
 li_add_mpi_pvbatch_test(MPISurfaceNormals TestMPISurfaceNormals.py 1 2 4)
 li_add_mpi_pvbatch_test(MPIPhongSurface TestMPIPhongSurface.py 1 2 4)
+# Without a Ghost Cells Generator: the filter's own seam exchange (CGAL's
+# fandisk from LOCALILLUMINATION_REAL_MESHES, see Testing/Filters).
+li_add_mpi_pvbatch_test(MPISurfaceNormalsSeams TestMPISurfaceNormalsSeams.py 2 3 4)
 
 # The GUI smoke test: paraview --script=TestGuiSmoke.py --exit. The GUI exits 0
 # when an exception escapes the script, so the test passes only when the last

@@ -8,8 +8,9 @@
 # ParaView's own Generate Surface Normals on the same pipelines is printed
 # beside ours (reported, not asserted), and the pipeline without Ghost Cells
 # Generator is printed too: RedistributeDataSet and Extract Surface do not
-# provide the ghost level Surface Normals requests, so the seam points are
-# wrong there.
+# provide the ghost level the filters request, so Generate Surface Normals is
+# wrong at the seam points there, and Surface Normals exchanges the seams
+# itself (asserted in TestMPISurfaceNormalsSeams.py).
 #
 # The serial result comes from the same run: the mesh is written to a .vtp
 # file with one piece, which ParaView's XML reader hands to rank 0 alone, so
@@ -19,14 +20,15 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from li_testing import OUTPUT_DIR, SOURCE_DIR, check, failures  # noqa: E402
+import li_testing  # noqa: E402
+from li_testing import SOURCE_DIR, check, failures  # noqa: E402
 
 import numpy  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
 from paraview import servermanager  # noqa: E402
 from vtkmodules.numpy_interface import dataset_adapter as dsa  # noqa: E402
 from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
 
 LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
 RANKS = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -34,13 +36,7 @@ TOLERANCE = 1e-5  # degrees
 
 
 def write_single_piece(polydata, name):
-    os.makedirs(OUTPUT_DIR, exist_ok=True)
-    path = os.path.join(OUTPUT_DIR, "MPISurfaceNormals_%s_np%d.vtp" % (name, RANKS))
-    writer = vtkXMLPolyDataWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(polydata)
-    writer.Write()
-    return path
+    return li_testing.write_single_piece(polydata, "MPISurfaceNormals_%s_np%d" % (name, RANKS))
 
 
 def fetch(proxy):
@@ -124,14 +120,7 @@ def fetch_array(proxy, array):
     return {tuple(p): v for p, v, g in zip(points, values, ghosts) if g == 0}
 
 
-view = CreateRenderView()
-distant = AddLight(view=view)
-distant.Position = [1.0, 1.0, 2.0]
-spot = AddLight(view=view)
-spot.Type = "Positional"
-spot.Position = [0.0, 2.0, 2.0]
-spot.ConeAngle = 40.0
-spot.Attenuation = [1.0, 0.2, 0.0]
+view, distant, spot = li_testing.two_light_view()
 reader = XMLPolyDataReader(FileName=[write_single_piece(sphere.GetOutput(), "sphere96x96")])
 serialNormals = SurfaceNormals(Input=reader, Splitting=0)
 distributedNormals = SurfaceNormals(

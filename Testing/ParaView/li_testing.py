@@ -26,6 +26,36 @@ def check(condition, message):
     return condition
 
 
+def write_single_piece(polydata, stem):
+    """Writes polydata to OUTPUT_DIR/<stem>.vtp in one piece (ParaView's XML
+    reader hands it to rank 0 alone: the serial run of an MPI test); returns
+    the path."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    os.makedirs(OUTPUT_DIR, exist_ok=True)
+    path = os.path.join(OUTPUT_DIR, stem + ".vtp")
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(polydata)
+    writer.Write()
+    return path
+
+
+def two_light_view():
+    """(view, distant, spot): a render view with the MPI tests' two added lights."""
+    from paraview import simple
+
+    view = simple.CreateRenderView()
+    distant = simple.AddLight(view=view)
+    distant.Position = [1.0, 1.0, 2.0]
+    spot = simple.AddLight(view=view)
+    spot.Type = "Positional"
+    spot.Position = [0.0, 2.0, 2.0]
+    spot.ConeAngle = 40.0
+    spot.Attenuation = [1.0, 0.2, 0.0]
+    return view, distant, spot
+
+
 def finish():
     """Ends pvbatch with the test's status (os._exit: pvbatch crashes on sys.exit with live views)."""
     print("%d checks failed" % len(failures) if failures else "all checks passed")

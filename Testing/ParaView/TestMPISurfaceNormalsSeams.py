@@ -1,0 +1,352 @@
+# mpiexec -np N pvbatch TestMPISurfaceNormalsSeams.py: Surface Normals on a
+# mesh that ParaView distributes WITHOUT a Ghost Cells Generator
+# (reader -> RedistributeDataSet -> Extract Surface -> Surface Normals) equals
+# the serial result within 1e-5 degrees at every point of every piece: the
+# filter exchanges the polygons around the seam points itself (SeamExchange).
+# - a 96x96 sphere, Splitting off;
+# - CGAL's fandisk (a CAD part, sharp edges crossing the seams) and a
+#   tessellated box, Splitting on: the same set of output points (position
+#   and normal) as serial, both ways;
+# - Consistency: a sphere whose polygons with x > 0 were reversed in the file:
+#   the serial answer (every piece takes the orientation of global cell 0);
+# - Reflection Vectors and Phong Shading (CPU) on that pipeline equal serial;
+# - with a Ghost Cells Generator the filter uses the ghost cells and exchanges
+#   nothing (0 bytes, no exchange counted on the first process);
+# - Wavelet -> Contour (an image source supplies the ghost level the filter
+#   asks for) equals the serial contour's normals, and its Phong Surface
+#   composited over the ranks equals the serial image within 1/255;
+# - pieces whose boundary points match no other piece's (moved by 1e-6 per
+#   rank) give one warning saying what to add.
+# The serial result comes from the same run: a mesh written to a .vtp file
+# with one piece is read by rank 0 alone, so "reader -> Surface Normals" is
+# the serial computation; points are matched by their exact coordinates.
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import li_testing  # noqa: E402
+from li_testing import check, failures  # noqa: E402
+
+import numpy  # noqa: E402
+from paraview.simple import *  # noqa: E402,F401,F403
+from paraview import servermanager  # noqa: E402
+from vtkmodules.numpy_interface import dataset_adapter as dsa  # noqa: E402
+from vtkmodules.util.misc import calldata_type  # noqa: E402
+from vtkmodules.util.vtkConstants import VTK_STRING  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
+from vtkmodules.vtkFiltersCore import vtkContourFilter  # noqa: E402
+from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkTessellatedBoxSource  # noqa: E402
+from vtkmodules.vtkImagingCore import vtkRTAnalyticSource  # noqa: E402
+
+LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
+RANKS = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+TOLERANCE = 1e-5  # degrees
+REAL_MESHES = os.environ.get("LOCALILLUMINATION_REAL_MESHES", "")
+
+
+def write_single_piece(polydata, name):
+    return li_testing.write_single_piece(polydata, "MPISurfaceNormalsSeams_%s_np%d" % (name, RANKS))
+
+
+def read_off(path):
+    """A vtkPolyData of an OFF file (CGAL's meshes)."""
+    with open(path) as f:
+        words = [w for line in f for w in line.split("#")[0].split()]
+    check(words[0] == "OFF", "%s is an OFF file" % path)
+    nv, nf = int(words[1]), int(words[2])
+    at = 4
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for i in range(nv):
+        points.InsertNextPoint(float(words[at]), float(words[at + 1]), float(words[at + 2]))
+        at += 3
+    polys = vtkCellArray()
+    for i in range(nf):
+        n = int(words[at])
+        polys.InsertNextCell(n, [int(w) for w in words[at + 1:at + 1 + n]])
+        at += 1 + n
+    mesh = vtkPolyData()
+    mesh.SetPoints(points)
+    mesh.SetPolys(polys)
+    return mesh
+
+
+def fetch(proxy):
+    """(points, normals, point ghost flags) gathered to rank 0."""
+    proxy.UpdatePipeline()  # Fetch picks its append filter from the data information
+    data = dsa.WrapDataObject(servermanager.Fetch(proxy))
+    points = numpy.array(data.Points, dtype=numpy.float64).reshape(-1, 3)
+    normals = numpy.array(data.PointData["Normals"], dtype=numpy.float64).reshape(-1, 3)
+    ghosts = data.PointData["vtkGhostType"]
+    ghosts = numpy.zeros(len(points)) if isinstance(ghosts, dsa.VTKNoneArray) else numpy.array(ghosts)
+    return points, normals, ghosts
+
+
+def angle(a, b):
+    return float(numpy.degrees(numpy.arctan2(numpy.linalg.norm(numpy.cross(a, b)), numpy.dot(a, b))))
+
+
+def by_position(points, normals, ghosts=None):
+    table = {}
+    for i, (p, n) in enumerate(zip(points, normals)):
+        if ghosts is None or ghosts[i] == 0:
+            table.setdefault(tuple(p), []).append(n)
+    return table
+
+
+def compare(serial, distributed):
+    """(max degrees distributed -> serial, max degrees serial -> distributed, points off, unmatched
+    positions either way): each non-ghost distributed point against the closest serial normal at
+    its position, and each serial point against the closest distributed normal at its position."""
+    s = by_position(serial[0], serial[1])
+    d = by_position(*distributed)
+    worst, back, off, unmatched = 0.0, 0.0, 0, 0
+    for p, normals in d.items():
+        if p not in s:
+            unmatched += len(normals)
+            continue
+        for n in normals:
+            a = min(angle(n, r) for r in s[p])
+            worst = max(worst, a)
+            off += a > TOLERANCE
+    for p, normals in s.items():
+        if p not in d:
+            unmatched += len(normals)
+            continue
+        for n in normals:
+            back = max(back, min(angle(n, r) for r in d[p]))
+    return worst, back, off, unmatched
+
+
+def filter_info(proxy, name):
+    proxy.UpdatePropertyInformation()
+    value = proxy.GetProperty(name).GetData()
+    check(value is not None, "%s of %s" % (name, proxy.GetXMLName()))
+    return value or 0
+
+
+def mesh_bytes(mesh):
+    """Points (xyz) and connectivity of the mesh, as stored in memory."""
+    polys = mesh.GetPolys()
+    return (mesh.GetPoints().GetData().GetDataSize() * mesh.GetPoints().GetData().GetDataTypeSize() +
+            (polys.GetNumberOfConnectivityIds() + polys.GetNumberOfOffsets()) * 8)
+
+
+# --- The meshes
+sphere = vtkSphereSource()
+sphere.SetThetaResolution(96)
+sphere.SetPhiResolution(96)
+sphere.Update()
+box = vtkTessellatedBoxSource()
+box.SetLevel(12)
+box.QuadsOff()
+box.DuplicateSharedPointsOff()
+box.SetBounds(-1.0, 1.0, -0.7, 0.7, -0.5, 0.5)
+box.Update()
+flipped = vtkPolyData()
+flipped.DeepCopy(sphere.GetOutput())
+flipped_cells = 0
+points = flipped.GetPoints()
+for c in range(flipped.GetNumberOfCells()):
+    ids = flipped.GetCell(c).GetPointIds()
+    if sum(points.GetPoint(ids.GetId(k))[0] for k in range(ids.GetNumberOfIds())) > 0.0:
+        flipped.ReverseCell(c)
+        flipped_cells += 1
+first = flipped.GetCell(0).GetPointIds()
+first_flipped = sum(points.GetPoint(first.GetId(k))[0] for k in range(first.GetNumberOfIds())) > 0.0
+print("np %d: %d of %d sphere polygons reversed in the file (cell 0 reversed: %s)"
+      % (RANKS, flipped_cells, flipped.GetNumberOfCells(), first_flipped))
+check(0 < flipped_cells < flipped.GetNumberOfCells(), "some polygons of the Consistency mesh are reversed")
+
+cases = [("sphere96x96", sphere.GetOutput(), dict(Splitting=0))]
+fandisk_path = os.path.join(REAL_MESHES, "fandisk.off")
+if check(os.path.exists(fandisk_path), "CGAL's fandisk at %s (LOCALILLUMINATION_REAL_MESHES)" % fandisk_path):
+    cases.append(("fandisk", read_off(fandisk_path), dict(Splitting=1, FeatureAngle=30.0)))
+cases.append(("box", box.GetOutput(), dict(Splitting=1, FeatureAngle=30.0)))
+cases.append(("flipped-sphere", flipped, dict(Splitting=0, Consistency=1)))
+
+for name, mesh, options in cases:
+    reader = XMLPolyDataReader(FileName=[write_single_piece(mesh, name)])
+    serial_filter = SurfaceNormals(Input=reader, **options)
+    serial = fetch(serial_filter)
+    check(len(serial[0]) >= mesh.GetNumberOfPoints(), "%s: the serial output has the mesh's %d points (or more, "
+          "split)" % (name, mesh.GetNumberOfPoints()))
+    redistributed = RedistributeDataSet(Input=reader, GenerateGlobalCellIds=1)
+    seams = SurfaceNormals(Input=ExtractSurface(Input=redistributed), **options)
+    distributed = fetch(seams)
+    worst, back, off, unmatched = compare(serial, distributed)
+    sent = filter_info(seams, "LastExchangeBytes")
+    print("np %d %s without Ghost Cells Generator: max %.3g degrees from serial (serial to distributed %.3g), "
+          "%d of %d points over %g, %d unmatched; %d serial points, %d distributed; rank 0 exchanged %d bytes "
+          "(%d seam points), %.2f%% of the mesh's %d bytes"
+          % (RANKS, name, worst, back, off, len(distributed[0]), TOLERANCE, unmatched, len(serial[0]),
+             len(distributed[0]), sent, filter_info(seams, "LastSeamPoints"), 100.0 * sent / mesh_bytes(mesh),
+             mesh_bytes(mesh)))
+    check(unmatched == 0, "%s: every distributed point has a serial twin and back (%d unmatched)" % (name, unmatched))
+    check(worst <= TOLERANCE and back <= TOLERANCE, "%s: within %g degrees of serial at every point (got %.3g "
+          "and %.3g, %d points over)" % (name, TOLERANCE, worst, back, off))
+    check(RANKS == 1 or sent > 0, "%s: rank 0 exchanged its seams (%d bytes)" % (name, sent))
+    # Only seam data travels: on the meshes of 7k-9k points (2-4 pieces) under 15% of the mesh
+    # (a 1M-triangle mesh: see Testing/Benchmarks/SurfaceNormalsMPI.md); the 1.2k-point box's
+    # seams are a third of it.
+    check(RANKS == 1 or mesh.GetNumberOfPoints() < 5000 or sent < 0.15 * mesh_bytes(mesh),
+          "%s: the exchange is a small fraction of the mesh (%d of %d bytes)" % (name, sent, mesh_bytes(mesh)))
+    if name == "sphere96x96":
+        # With a Ghost Cells Generator: the ghost cells are used, nothing is exchanged.
+        before = filter_info(seams, "NumberOfExchanges")
+        ghosted = SurfaceNormals(Input=ExtractSurface(Input=GhostCellsGenerator(Input=redistributed)), **options)
+        worst, back, off, unmatched = compare(serial, fetch(ghosted))
+        print("np %d %s with Ghost Cells Generator: max %.3g degrees from serial, rank 0 exchanged %d bytes in %d "
+              "exchanges" % (RANKS, name, worst, filter_info(ghosted, "LastExchangeBytes"),
+                             filter_info(ghosted, "NumberOfExchanges")))
+        check(worst <= TOLERANCE and unmatched == 0, "%s with ghost cells: within %g degrees of serial (got %.3g, "
+              "%d unmatched)" % (name, TOLERANCE, worst, unmatched))
+        check(filter_info(ghosted, "LastExchangeBytes") == 0 and filter_info(ghosted, "NumberOfExchanges") == 0,
+              "%s with ghost cells: no exchange (%d bytes, %d exchanges)"
+              % (name, filter_info(ghosted, "LastExchangeBytes"), filter_info(ghosted, "NumberOfExchanges")))
+        check(filter_info(seams, "NumberOfExchanges") == before, "the pipeline without ghost cells did not re-execute")
+    if name == "flipped-sphere":
+        # The pointwise filters on the distributed, reoriented mesh equal serial.
+        view, distant, spot = li_testing.two_light_view()
+        for label, make, arrays in (
+                ("Reflection Vectors", lambda i: ReflectionVectors(Input=i, Lights=[distant, spot],
+                                                                   EyePosition=[0, 0, 5]),
+                 ("Reflection_0", "NdotL_1", "RdotV_1")),
+                ("Phong Shading (CPU)", lambda i: PhongShadingCPU(Input=i, Lights=[distant, spot],
+                                                                  EyePosition=[0, 0, 5], Specular=0.5),
+                 ("PhongColor",))):
+            serial_pointwise, distributed_pointwise = make(serial_filter), make(seams)
+            for array in arrays:
+                values = []
+                for proxy in (serial_pointwise, distributed_pointwise):
+                    proxy.UpdatePipeline()
+                    data = dsa.WrapDataObject(servermanager.Fetch(proxy))
+                    found = numpy.array(data.PointData[array], dtype=numpy.float64).reshape(
+                        data.GetNumberOfPoints(), -1)
+                    values.append({tuple(p): v for p, v in zip(numpy.array(data.Points), found)})
+                worst = max((float(numpy.abs(v - values[0][p]).max()) for p, v in values[1].items()
+                             if p in values[0]), default=float("inf"))
+                print("np %d %s %s on the distributed %s: max difference from serial %.3g"
+                      % (RANKS, label, array, name, worst))
+                check(set(values[1]) == set(values[0]), "%s %s: the same points as serial" % (label, array))
+                check(worst <= 1e-6, "%s %s: equal to serial (max difference %.3g)" % (label, array, worst))
+        del view
+
+# --- Wavelet -> Contour: the image source supplies the ghost level Surface
+# Normals asks for (no exchange); serial: the same contour computed whole.
+CONTOUR = 157.0
+image = vtkRTAnalyticSource()
+image.SetWholeExtent(-20, 20, -20, 20, -20, 20)
+contour = vtkContourFilter()
+contour.SetInputConnection(image.GetOutputPort())
+contour.SetValue(0, CONTOUR)
+contour.ComputeScalarsOff()
+contour.Update()
+serial_contour = SurfaceNormals(Input=XMLPolyDataReader(FileName=[write_single_piece(contour.GetOutput(), "contour")]),
+                                Splitting=0)
+wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
+distributed_contour = SurfaceNormals(Input=Contour(Input=wavelet, ContourBy=["POINTS", "RTData"],
+                                                   Isosurfaces=[CONTOUR], ComputeScalars=0), Splitting=0)
+worst, back, off, unmatched = compare(fetch(serial_contour), fetch(distributed_contour))
+print("np %d Wavelet -> Contour: max %.3g degrees from serial (serial to distributed %.3g), %d unmatched, "
+      "rank 0 exchanged %d bytes" % (RANKS, worst, back, unmatched, filter_info(distributed_contour, "LastExchangeBytes")))
+check(unmatched == 0, "contour: the same points as serial (%d unmatched)" % unmatched)
+check(worst <= TOLERANCE and back <= TOLERANCE, "contour: within %g degrees of serial (got %.3g, %.3g)"
+      % (TOLERANCE, worst, back))
+check(filter_info(distributed_contour, "LastExchangeBytes") == 0, "contour: the image's ghost cells are used, no exchange")
+
+view = CreateRenderView()
+view.ViewSize = li_testing.SCREENSHOT_SIZE
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.15]
+view.CameraPosition = [0.0, -30.0, 60.0]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+view.CameraViewAngle = 30.0
+# The Phong Surface and, as the reference of what compositing alone does,
+# ParaView's own Surface representation of the same normals.
+differences = {}
+for representation in ("Phong Surface", "Surface"):
+    images = []
+    for label, proxy in (("serial", serial_contour), ("distributed", distributed_contour)):
+        display = Show(proxy, view)
+        display.ColorArrayName = ["POINTS", ""]
+        display.Representation = representation
+        display.DiffuseColor = [0.9, 0.6, 0.3]
+        display.Specular = 0.8
+        display.SpecularPower = 60.0
+        if representation == "Phong Surface":
+            display.PhongShininess = 60.0
+        images.append(li_testing.read_png(li_testing.screenshot(
+            view, "MPISurfaceNormalsSeams_contour_%s_%s.np%d" % (representation.replace(" ", ""), label, RANKS))))
+        Hide(proxy, view)
+        Delete(display)
+    difference = numpy.abs(images[0] - images[1]).max(axis=2)
+    differences[representation] = difference
+    passed, message = li_testing.compare_images(images[1], images[0])
+    print("np %d Wavelet -> Contour %s composited over the ranks against serial: max %.0f/255, %d pixels over "
+          "1/255; %s" % (RANKS, representation, difference.max() * 255, int(numpy.count_nonzero(
+              difference > 1.5 / 255)), message))
+    check(numpy.count_nonzero(images[0].max(axis=2) > 0.2) > 1000, "the contour is in the picture")
+    if representation == "Phong Surface":
+        check(passed, "contour: the composited Phong Surface equals the serial image (%s)" % message)
+phong, surface = differences["Phong Surface"], differences["Surface"]
+check(phong.max() <= max(surface.max(), 1.0 / 255) + 1e-9 and
+      numpy.count_nonzero(phong > 1.5 / 255) <= numpy.count_nonzero(surface > 1.5 / 255),
+      "contour: the Phong Surface differs from serial no more than ParaView's Surface does (compositing)")
+Delete(view)
+del view
+
+# --- Seams that cannot be matched: each rank moves its piece's points by its
+# own 1e-6 relative (a Programmable Filter), so the pieces' boundary points
+# share no coordinates. (A Sphere source's own pieces do share theirs: the
+# filter matches them.)
+warnings = []
+
+
+@calldata_type(VTK_STRING)
+def on_warning(caller, event, message):
+    warnings.append(message)
+
+
+moved = ProgrammableFilter(Input=ExtractSurface(Input=RedistributeDataSet(Input=XMLPolyDataReader(
+    FileName=[write_single_piece(sphere.GetOutput(), "sphere96x96")]))))
+moved.OutputDataSetType = "vtkPolyData"
+moved.Script = """
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+from vtkmodules.vtkCommonCore import vtkPoints
+piece = self.GetOutputDataObject(0)
+piece.ShallowCopy(self.GetInputDataObject(0, 0))
+rank = vtkMultiProcessController.GetGlobalController().GetLocalProcessId()
+if piece.GetPoints() is not None:
+    points = vtkPoints()
+    points.DeepCopy(piece.GetPoints())
+    for i in range(points.GetNumberOfPoints()):
+        x = points.GetPoint(i)
+        points.SetPoint(i, [c * (1.0 + 1e-6 * (rank + 1)) for c in x])
+    piece.SetPoints(points)
+"""
+unmatched_normals = SurfaceNormals(Input=moved, Splitting=0)
+unmatched_normals.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+seams.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+seams.FeatureAngle = 31.0  # re-executes (Splitting is off: the same normals)
+seams.UpdatePipeline()
+check(not warnings, "no warning where the seams match (got %s)" % warnings)
+unmatched_normals.UpdatePipeline()
+print("np %d pieces moved apart: rank 0 matched %d seam points, %d warning(s): %s"
+      % (RANKS, filter_info(unmatched_normals, "LastSeamPoints"), len(warnings), warnings))
+matching = [w for w in warnings if "match no other process" in w and "Ghost Cells Generator" in w]
+check(len(matching) == 1 and len(warnings) == 1, "one warning that the seams cannot be matched, saying what to "
+      "add (got %s)" % warnings)
+sources = SurfaceNormals(Input=Sphere(ThetaResolution=64, PhiResolution=32), Splitting=0)
+sources.UpdatePipeline()
+print("np %d Sphere source pieces: rank 0 matched %d seam points" % (RANKS, filter_info(sources, "LastSeamPoints")))
+
+# Under MPI neither sys.exit nor os._exit ends pvbatch cleanly (mpiexec reports
+# an improper exit): with no view alive, end normally to pass, raise to fail.
+print("%d checks failed" % len(failures) if failures else "all checks passed")
+sys.stdout.flush()
+if failures:
+    raise RuntimeError("%d checks failed" % len(failures))
