@@ -76,5 +76,29 @@ xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMap
 # What llvmpipe compiled for the 16-light frame (instructions, gathers, divisions).
 bash "$here/Scripts/llvmpipe-jit.sh" "$build" >"$here/Testing/Benchmarks/PhongMapperJit.md" ||
   echo "(Scripts/llvmpipe-jit.sh needs Linux, x86-64, llvmpipe and objdump)" >"$here/Testing/Benchmarks/PhongMapperJit.md"
+# Surface Normals distributed without a Ghost Cells Generator (the seam
+# exchange) at 1, 2 and 4 ranks on a 1M-triangle sphere: time and bytes.
+mpi_out="$here/Testing/Benchmarks/SurfaceNormalsMPI.md"
+if command -v mpiexec >/dev/null; then
+  {
+    echo "# Surface Normals under MPI: the seam exchange"
+    echo
+    echo "\`bash Scripts/benchmark.sh\` (\`mpiexec -np N pvbatch Testing/Benchmarks/BenchSurfaceNormalsMPI.py\`),"
+    echo "$(date -u +%Y-%m-%d), $(nproc) cores. reader (one .vtp piece) -> RedistributeDataSet -> Extract Surface ->"
+    echo "Surface Normals (Max, Splitting off), no Ghost Cells Generator. Times: median of 7 executions, up to"
+    echo "the data information gathered from every rank; without exchange = SeamExchange off (wrong at the"
+    echo "seams: the pieces' own cost). Bytes: sent + received, and as a fraction of the whole mesh (float"
+    echo "points, 64-bit connectivity)."
+    echo
+    echo "| ranks | triangles | with exchange (ms) | without exchange (ms) | bytes, rank 0 | bytes, most by one rank | bytes, all ranks |"
+    echo "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+  } >"$mpi_out"
+  for ranks in 1 2 4; do
+    LOCALILLUMINATION_PLUGIN="$build/lib/paraview-5.11/plugins/LocalIllumination/LocalIllumination.so" \
+      xvfb-run -a mpiexec --allow-run-as-root --oversubscribe -np "$ranks" pvbatch \
+      "$here/Testing/Benchmarks/BenchSurfaceNormalsMPI.py" --out "$mpi_out"
+  done
+  echo "benchmark: $mpi_out"
+fi
 /usr/bin/python3 "$here/Testing/Benchmarks/Report.py" "$here/Testing/Benchmarks" "bash Scripts/benchmark.sh"
 echo "benchmark: Testing/Benchmarks/REPORT.md (and {SurfaceNormals,SurfaceNormalsDefaults,ReflectionVectors,PhongMapper,PhongMapperJit}.md)"

@@ -5,7 +5,7 @@
 # filter exchanges the polygons around the seam points itself (SeamExchange).
 # - a 96x96 sphere, Splitting off;
 # - CGAL's fandisk (a CAD part, sharp edges crossing the seams) and a
-#   tessellated box, Splitting on: the same set of output points (position
+#   tessellated box with bulged faces, Splitting on: the same set of output points (position
 #   and normal) as serial, both ways;
 # - Consistency: a sphere whose polygons with x > 0 were reversed in the file:
 #   the serial answer (every piece takes the orientation of global cell 0);
@@ -20,6 +20,7 @@
 # The serial result comes from the same run: a mesh written to a .vtp file
 # with one piece is read by rank 0 alone, so "reader -> Surface Normals" is
 # the serial computation; points are matched by their exact coordinates.
+import math
 import os
 import sys
 
@@ -144,6 +145,14 @@ box.QuadsOff()
 box.DuplicateSharedPointsOff()
 box.SetBounds(-1.0, 1.0, -0.7, 0.7, -0.5, 0.5)
 box.Update()
+# Faces bulged (p * (1 + 0.1 cos x cos y cos z)): a flat face's normals would
+# not depend on the seams; the edges stay sharp (about 80 degrees).
+bulged = vtkPolyData()
+bulged.DeepCopy(box.GetOutput())
+for i in range(bulged.GetNumberOfPoints()):
+    x = bulged.GetPoint(i)
+    scale = 1.0 + 0.1 * math.cos(x[0]) * math.cos(x[1]) * math.cos(x[2])
+    bulged.GetPoints().SetPoint(i, [scale * c for c in x])
 flipped = vtkPolyData()
 flipped.DeepCopy(sphere.GetOutput())
 flipped_cells = 0
@@ -163,7 +172,7 @@ cases = [("sphere96x96", sphere.GetOutput(), dict(Splitting=0))]
 fandisk_path = os.path.join(REAL_MESHES, "fandisk.off")
 if check(os.path.exists(fandisk_path), "CGAL's fandisk at %s (LOCALILLUMINATION_REAL_MESHES)" % fandisk_path):
     cases.append(("fandisk", read_off(fandisk_path), dict(Splitting=1, FeatureAngle=30.0)))
-cases.append(("box", box.GetOutput(), dict(Splitting=1, FeatureAngle=30.0)))
+cases.append(("box", bulged, dict(Splitting=1, FeatureAngle=30.0)))
 cases.append(("flipped-sphere", flipped, dict(Splitting=0, Consistency=1)))
 
 for name, mesh, options in cases:
