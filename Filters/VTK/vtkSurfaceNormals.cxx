@@ -1214,10 +1214,12 @@ int vtkSurfaceNormals::ExecuteWithSeams(vtkPolyData* input, vtkPolyData* output,
   auto extendedPoints = vtkSmartPointer<vtkPoints>::New();
   extendedPoints->SetDataType(points ? points->GetDataType() : VTK_FLOAT);
   extendedPoints->SetNumberOfPoints(static_cast<vtkIdType>(numOwn + numGhostPoints));
-  for (std::size_t p = 0; p < numOwn; ++p)
+  if (numOwn > 0)
   {
-    extendedPoints->SetPoint(
-      static_cast<vtkIdType>(p), points->GetPoint(static_cast<vtkIdType>(p)));
+    // Same type (float or double xyz, contiguous): one copy.
+    std::memcpy(extendedPoints->GetData()->GetVoidPointer(0),
+      points->GetData()->GetVoidPointer(0),
+      numOwn * 3 * static_cast<std::size_t>(points->GetData()->GetDataTypeSize()));
   }
   for (std::size_t p = 0; p < numGhostPoints; ++p)
   {
