@@ -1071,6 +1071,34 @@ TEST(SurfaceNormals, AsksForOneGhostLevelWhenThePipelineIsPartitioned)
   EXPECT_EQ(f->GetInputInformation(0, 0)->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS()), 0);
 }
 
+TEST(SurfaceNormals, WarnsWhenPiecesWithoutGhostCellsHaveNoControllerToMatchSeams)
+{
+  // vtkSphereSource makes pieces without ghost cells; with no controller of
+  // more than one process the seams cannot be exchanged: one warning, which
+  // says what to add. SeamExchange off: the user asked for pieces alone.
+  for (const bool exchange : { true, false })
+  {
+    vtkNew<vtkSphereSource> source;
+    vtkNew<vtkSurfaceNormals> f;
+    f->SetController(nullptr);
+    f->SetSeamExchange(exchange);
+    f->SetInputConnection(source->GetOutputPort());
+    auto events = li::testing::Watch(f);
+    f->UpdatePiece(0, 2, 0);
+    EXPECT_EQ(events->Warnings, exchange ? 1 : 0) << events->Messages;
+    if (exchange)
+    {
+      EXPECT_NE(events->Messages.find("Ghost Cells Generator"), std::string::npos)
+        << events->Messages;
+    }
+    EXPECT_EQ(f->GetLastExchangeBytes(), 0);
+    EXPECT_EQ(f->GetNumberOfExchanges(), 0);
+    // One piece: nothing to match, no warning.
+    f->UpdatePiece(0, 1, 0);
+    EXPECT_EQ(events->Warnings, exchange ? 1 : 0) << events->Messages;
+  }
+}
+
 TEST(SurfaceNormals, ThreadCountDoesNotChangeABit)
 {
   vtkSmartPointer<vtkPolyData> sphere = Sphere(64, 33);
