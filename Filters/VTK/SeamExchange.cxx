@@ -60,12 +60,86 @@ long long Bits(double v)
   return u;
 }
 
-double FromBits(long long u)
+/// A message of plain values, packed into bytes and sent as 64-bit words
+/// (the first word holds the byte count).
+class Packer
 {
-  double v = 0.0;
-  std::memcpy(&v, &u, sizeof v);
-  return v;
-}
+public:
+  template<typename T>
+  void Put(T value)
+  {
+    const std::size_t at = this->Bytes.size();
+    this->Bytes.resize(at + sizeof(T));
+    std::memcpy(this->Bytes.data() + at, &value, sizeof(T));
+  }
+  /// A point's coordinates: as float when the piece's points are float
+  /// (exact), else as double.
+  void PutPoint(const std::array<double, 3>& x, bool single)
+  {
+    for (const double v : x)
+    {
+      if (single)
+      {
+        this->Put(static_cast<float>(v));
+      }
+      else
+      {
+        this->Put(v);
+      }
+    }
+  }
+  Words Finish() const
+  {
+    Words words(1 + (this->Bytes.size() + 7) / 8, 0);
+    words[0] = static_cast<long long>(this->Bytes.size());
+    if (!this->Bytes.empty())
+    {
+      std::memcpy(words.data() + 1, this->Bytes.data(), this->Bytes.size());
+    }
+    return words;
+  }
+
+private:
+  std::vector<unsigned char> Bytes;
+};
+
+/// Reads a Packer's message; reading past its end gives zeros.
+class Reader
+{
+public:
+  explicit Reader(const Words& words)
+    : Data(reinterpret_cast<const unsigned char*>(words.data() + (words.empty() ? 0 : 1)))
+    , Size(words.empty() ? 0 : static_cast<std::size_t>(std::max(0LL, words[0])))
+  {
+    this->Size = std::min(this->Size, words.empty() ? 0 : 8 * (words.size() - 1));
+  }
+  template<typename T>
+  T Get()
+  {
+    T value{};
+    if (this->At + sizeof(T) <= this->Size)
+    {
+      std::memcpy(&value, this->Data + this->At, sizeof(T));
+    }
+    this->At += sizeof(T);
+    return value;
+  }
+  std::array<double, 3> GetPoint(bool single)
+  {
+    std::array<double, 3> x{};
+    for (double& v : x)
+    {
+      v = single ? static_cast<double>(this->Get<float>()) : this->Get<double>();
+    }
+    return x;
+  }
+  bool More() const { return this->At < this->Size; }
+
+private:
+  const unsigned char* Data;
+  std::size_t Size;
+  std::size_t At = 0;
+};
 
 /// Blocking exchanges with byte counts.
 class Channel
@@ -232,24 +306,25 @@ void ExchangeSeams(const SeamInput& in, SeamResult& out)
     in.points->GetPoint(static_cast<vtkIdType>(p), x.data());
     return x;
   };
-  const auto keyOf = [&](std::size_t p)
+  const auto idOf = [&](std::size_t p)
+  { return static_cast<long long>(in.pointIds->GetComponent(static_cast<vtkIdType>(p), 0)); };
+  const auto keyFrom = [&](long long id, const std::array<double, 3>& x)
   {
     PointKey key;
     if (byIds)
     {
-      key.w[0] =
-        static_cast<std::uint64_t>(in.pointIds->GetComponent(static_cast<vtkIdType>(p), 0));
+      key.w[0] = static_cast<std::uint64_t>(id);
       return key;
     }
-    const std::array<double, 3> x = coordinates(p);
-    for (int i = 0; i < 3; ++i)
+    for (std::size_t i = 0; i < 3; ++i)
     {
-      key.w[static_cast<std::size_t>(i)] =
-        static_cast<std::uint64_t>(Bits(x[static_cast<std::size_t>(i)]));
+      key.w[i] = static_cast<std::uint64_t>(Bits(x[i]));
     }
     return key;
   };
-  const std::size_t keyWords = byIds ? 1 : 3;
+  const auto keyOf = [&](std::size_t p) { return keyFrom(byIds ? idOf(p) : 0, coordinates(p)); };
+  // Float points travel as floats (exact); a flag leads each message.
+  const bool single = in.points && in.points->GetDataType() == VTK_FLOAT;
 
   // --- 1. Boundary points (of edges used by one polygon) and their box
   std::vector<std::uint8_t> boundary(numPoints, 0);
@@ -319,25 +394,34 @@ void ExchangeSeams(const SeamInput& in, SeamResult& out)
   std::vector<std::vector<std::size_t>> shared(partners.size());
   for (std::size_t i = 0; i < partners.size(); ++i)
   {
-    Words send;
+    // [float flag; per point: global id, or coordinates]
+    Packer send;
+    send.Put(static_cast<std::uint8_t>(single ? 1 : 0));
     const double* b = boxOf(partners[i]);
     for (const std::size_t p : candidates)
     {
-      if (inside(coordinates(p), b))
+      const std::array<double, 3> x = coordinates(p);
+      if (inside(x, b))
       {
-        const PointKey key = keyOf(p);
-        send.insert(send.end(), key.w.begin(), key.w.begin() + static_cast<long>(keyWords));
+        if (byIds)
+        {
+          send.Put(idOf(p));
+        }
+        else
+        {
+          send.PutPoint(x, single);
+        }
       }
     }
     Words received;
-    channel.Exchange(partners[i], send, received);
-    for (std::size_t j = 0; j + keyWords <= received.size(); j += keyWords)
+    channel.Exchange(partners[i], send.Finish(), received);
+    Reader keys(received);
+    const bool theirsSingle = keys.Get<std::uint8_t>() != 0;
+    while (keys.More())
     {
-      PointKey key;
-      for (std::size_t w = 0; w < keyWords; ++w)
-      {
-        key.w[w] = static_cast<std::uint64_t>(received[j + w]);
-      }
+      const long long id = byIds ? keys.Get<long long>() : 0;
+      const PointKey key =
+        keyFrom(id, byIds ? std::array<double, 3>{} : keys.GetPoint(theirsSingle));
       const auto found = candidateOf.find(key);
       if (found != candidateOf.end())
       {
@@ -387,57 +471,45 @@ void ExchangeSeams(const SeamInput& in, SeamResult& out)
     }
     std::sort(ringPoints.begin(), ringPoints.end());
     ringPoints.erase(std::unique(ringPoints.begin(), ringPoints.end()), ringPoints.end());
-    // [points, cells, per point: (id), x, y, z; per cell: piece, size, points]
-    Words send{ static_cast<long long>(ringPoints.size()), static_cast<long long>(ring.size()) };
+    // [float flag, points, cells (int32); per point: (global id), coordinates;
+    //  per cell (int32): piece, size, indices into the points]
+    Packer send;
+    send.Put(static_cast<std::uint8_t>(single ? 1 : 0));
+    send.Put(static_cast<std::int32_t>(ringPoints.size()));
+    send.Put(static_cast<std::int32_t>(ring.size()));
     for (const std::int64_t p : ringPoints)
     {
       if (byIds)
       {
-        send.push_back(static_cast<long long>(keyOf(static_cast<std::size_t>(p)).w[0]));
+        send.Put(idOf(static_cast<std::size_t>(p)));
       }
-      const std::array<double, 3> x = coordinates(static_cast<std::size_t>(p));
-      send.insert(send.end(), { Bits(x[0]), Bits(x[1]), Bits(x[2]) });
+      send.PutPoint(coordinates(static_cast<std::size_t>(p)), single);
     }
     for (const std::size_t c : ring)
     {
       const Span<const std::int64_t> pts = cellPoints(c);
-      send.push_back(orient ? static_cast<long long>(in.component[c]) : -1);
-      send.push_back(static_cast<long long>(pts.size()));
+      send.Put(static_cast<std::int32_t>(orient ? in.component[c] : -1));
+      send.Put(static_cast<std::int32_t>(pts.size()));
       const bool flip = orient && in.reversed[c];
       for (std::size_t j = 0; j < pts.size(); ++j)
       {
         const std::int64_t p = pts[flip ? pts.size() - 1 - j : j];
-        send.push_back(static_cast<long long>(
+        send.Put(static_cast<std::int32_t>(
           std::lower_bound(ringPoints.begin(), ringPoints.end(), p) - ringPoints.begin()));
       }
     }
     Words received;
-    channel.Exchange(partners[i], send, received);
-    if (received.size() < 2)
-    {
-      continue;
-    }
-    const auto nPoints = static_cast<std::size_t>(received[0]);
-    const auto nCells = static_cast<std::size_t>(received[1]);
-    std::size_t at = 2;
+    channel.Exchange(partners[i], send.Finish(), received);
+    Reader ringIn(received);
+    const bool theirsSingle = ringIn.Get<std::uint8_t>() != 0;
+    const auto nPoints = static_cast<std::size_t>(std::max(0, ringIn.Get<std::int32_t>()));
+    const auto nCells = static_cast<std::size_t>(std::max(0, ringIn.Get<std::int32_t>()));
     std::vector<std::int64_t> local(nPoints);
     for (std::size_t j = 0; j < nPoints; ++j)
     {
-      PointKey key;
-      std::array<double, 3> x{};
-      if (byIds)
-      {
-        key.w[0] = static_cast<std::uint64_t>(received[at++]);
-      }
-      for (std::size_t d = 0; d < 3; ++d)
-      {
-        x[d] = FromBits(received[at]);
-        if (!byIds)
-        {
-          key.w[d] = static_cast<std::uint64_t>(received[at]);
-        }
-        ++at;
-      }
+      const long long id = byIds ? ringIn.Get<long long>() : 0;
+      const std::array<double, 3> x = ringIn.GetPoint(theirsSingle);
+      const PointKey key = keyFrom(id, x);
       const auto own = candidateOf.find(key);
       if (own != candidateOf.end())
       {
@@ -451,14 +523,15 @@ void ExchangeSeams(const SeamInput& in, SeamResult& out)
       }
       local[j] = static_cast<std::int64_t>(numPoints + ghost.first->second);
     }
-    for (std::size_t c = 0; c < nCells; ++c)
+    for (std::size_t c = 0; c < nCells && ringIn.More(); ++c)
     {
-      ghostPiece.push_back(received[at++]);
+      ghostPiece.push_back(ringIn.Get<std::int32_t>());
       ghostOwner.push_back(partners[i]);
-      const auto size = static_cast<std::size_t>(received[at++]);
+      const auto size = static_cast<std::size_t>(std::max(0, ringIn.Get<std::int32_t>()));
       for (std::size_t j = 0; j < size; ++j)
       {
-        out.ghostConnectivity.push_back(local[static_cast<std::size_t>(received[at++])]);
+        const auto index = static_cast<std::size_t>(ringIn.Get<std::int32_t>());
+        out.ghostConnectivity.push_back(index < nPoints ? local[index] : 0);
       }
       out.ghostOffsets.push_back(static_cast<std::int64_t>(out.ghostConnectivity.size()));
     }

@@ -15,11 +15,12 @@
  *    (7 doubles a process);
  * 2. each pair of processes whose boxes overlap exchanges the keys of their
  *    boundary points inside the other's box (8 bytes a point with global
- *    ids, 24 without); each side finds the points they share;
+ *    ids, else its coordinates: 12 bytes for float points, 24 for double);
+ *    each side finds the points they share;
  * 3. the same pairs exchange the polygons around the shared points (their
- *    points' keys and coordinates, their local orientation and connected
- *    piece): each process appends what it receives as ghost polygons, ghost
- *    points deduplicated by key;
+ *    points' keys and coordinates; per polygon, 32-bit: its connected piece,
+ *    its size and its points in its local orientation): each process appends
+ *    what it receives as ghost polygons, ghost points deduplicated by key;
  * 4. with orientation, each process lists, for every edge between one of
  *    its polygons and a ghost polygon, whether their local orientations agree
  *    (a relation between two (process, piece) nodes), and every process

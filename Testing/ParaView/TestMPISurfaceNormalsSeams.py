@@ -202,6 +202,16 @@ for name, mesh, options in cases:
     check(RANKS == 1 or mesh.GetNumberOfPoints() < 5000 or sent < 0.15 * mesh_bytes(mesh),
           "%s: the exchange is a small fraction of the mesh (%d of %d bytes)" % (name, sent, mesh_bytes(mesh)))
     if name == "sphere96x96":
+        # Matched by global point ids (Generate Global Ids gives coincident points one id).
+        with_ids = SurfaceNormals(Input=GenerateGlobalIds(Input=ExtractSurface(Input=redistributed)), **options)
+        worst, back, off, unmatched = compare(serial, fetch(with_ids))
+        print("np %d %s with global point ids: max %.3g degrees from serial, %d unmatched, rank 0 exchanged %d "
+              "bytes (%d seam points)" % (RANKS, name, worst, unmatched, filter_info(with_ids, "LastExchangeBytes"),
+                                          filter_info(with_ids, "LastSeamPoints")))
+        check(worst <= TOLERANCE and back <= TOLERANCE and unmatched == 0, "%s matched by global point ids: within "
+              "%g degrees of serial (got %.3g, %d unmatched)" % (name, TOLERANCE, worst, unmatched))
+        check(RANKS == 1 or filter_info(with_ids, "LastSeamPoints") > 0, "%s: seam points matched by global ids"
+              % name)
         # With a Ghost Cells Generator: the ghost cells are used, nothing is exchanged.
         before = filter_info(seams, "NumberOfExchanges")
         ghosted = SurfaceNormals(Input=ExtractSurface(Input=GhostCellsGenerator(Input=redistributed)), **options)
