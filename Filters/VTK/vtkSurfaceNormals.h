@@ -82,7 +82,7 @@
  * The output is then exactly the input's cells, the input's points and the
  * split points of the input's cells, with the input's arrays: no ghost cell
  * or point is added, and a seam point appears in each piece that has it,
- * with the same normal. The bytes moved (LastExchangeBytes) are about 270
+ * with the same normal. The bytes moved (LastExchangeBytes) are 270-300
  * per seam point of a float mesh. One warning (on process 0) says when a process's
  * boundary matched no other process's points, and one when the pipeline asks
  * for several pieces with no controller of more than one process: add a
