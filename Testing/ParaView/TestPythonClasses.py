@@ -20,6 +20,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkObjectBase  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkSphere  # noqa: E402
 from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
+from vtkmodules.vtkParallelCore import vtkDummyController  # noqa: E402
 from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight, vtkLightCollection, vtkProperty, vtkRenderer, vtkTexture  # noqa: E402
 
 simple.LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False)
@@ -83,7 +84,7 @@ DOCUMENTED = {
     vtkSurfaceNormals: {"WeightingMode": 3, "ComputePointNormals": True, "ComputeCellNormals": False,
                         "Splitting": True, "FeatureAngle": 30.0, "Consistency": True, "AutoOrientNormals": False,
                         "FlipNormals": False, "NonManifoldTraversal": True, "OutputPrecision": DEFAULT,
-                        "ReportInvalid": False, "NumberOfThreads": 0},
+                        "ReportInvalid": False, "NumberOfThreads": 0, "SeamExchange": True},
     vtkReflectionVectors: dict(LIGHTING, ComputeReflection=True, ComputeNdotL=True, ComputeRdotV=True,
                                ComputeViewReflection=False, OutputPrecision=DEFAULT,
                                GenerateEnvironmentColor=False),
@@ -101,7 +102,8 @@ DOCUMENTED = {
 # Clamped setters that are not vtkSetClampMacro (no GetXMinValue): their documented ranges.
 RANGES = {"MaximumNumberOfLights": (1, 64)}
 OBJECT_VALUES = {"Lights": vtkLightCollection, "Renderer": vtkRenderer, "Camera": vtkCamera,
-                 "Property": vtkProperty, "ImplicitFunction": vtkSphere, "EnvironmentTexture": vtkTexture}
+                 "Property": vtkProperty, "ImplicitFunction": vtkSphere, "EnvironmentTexture": vtkTexture,
+                 "Controller": vtkDummyController}
 
 
 def own_pairs(cls):
