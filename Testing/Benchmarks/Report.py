@@ -349,9 +349,10 @@ lines += ["## Full results", ""]
 for name in ("SurfaceNormals.md", "ReflectionVectors.md", "PhongMapper.md"):
     lines.append(demote(demote(read(name).strip())))
     lines.append("")
-if os.path.exists(path("SurfaceNormalsDefaults.md")):
-    lines.append(demote(demote(read("SurfaceNormalsDefaults.md").strip())))
-    lines.append("")
+for name in ("SurfaceNormalsDefaults.md", "SurfaceNormalsMPI.md"):
+    if os.path.exists(path(name)):
+        lines.append(demote(demote(read(name).strip())))
+        lines.append("")
 
 with open(path("REPORT.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
