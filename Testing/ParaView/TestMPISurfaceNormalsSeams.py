@@ -14,7 +14,10 @@
 #   nothing (0 bytes, no exchange counted on the first process);
 # - Wavelet -> Contour (an image source supplies the ghost level the filter
 #   asks for) equals the serial contour's normals, and its Phong Surface
-#   composited over the ranks equals the serial image within 1/255;
+#   composited over the ranks equals the serial image within 1/255 when the
+#   ranks upload the serial run's vertex floats (Coordinate Shift Scale Method
+#   Disable), and differs from it no more than ParaView's Surface does with
+#   ParaView's default per-piece vertex mapping;
 # - pieces whose boundary points match no other piece's (moved by 1e-6 per
 #   rank) give one warning saying what to add.
 # The serial result comes from the same run: a mesh written to a .vtp file
@@ -285,36 +288,55 @@ view.CameraFocalPoint = [0.0, 0.0, 0.0]
 view.CameraViewUp = [0.0, 1.0, 0.0]
 view.CameraViewAngle = 30.0
 # The Phong Surface and, as the reference of what compositing alone does,
-# ParaView's own Surface representation of the same normals.
+# ParaView's own Surface representation of the same normals, each with
+# ParaView's default Coordinate Shift Scale Method (Always Auto Shift Scale:
+# every rank maps its vertices into the unit cube of its own piece's bounds
+# before converting them to float, so the pieces' vertices round differently
+# from the whole mesh's) and with that mapping off (Disable: every rank
+# uploads the same floats as the serial run).
+DEFAULT_SHIFT_SCALE = "Always Auto Shift Scale"
 differences = {}
-for representation in ("Phong Surface", "Surface"):
-    images = []
-    for label, proxy in (("serial", serial_contour), ("distributed", distributed_contour)):
-        display = Show(proxy, view)
-        display.ColorArrayName = ["POINTS", ""]
-        display.Representation = representation
-        display.DiffuseColor = [0.9, 0.6, 0.3]
-        display.Specular = 0.8
-        display.SpecularPower = 60.0
+for shift_scale in ("Disable", DEFAULT_SHIFT_SCALE):
+    for representation in ("Phong Surface", "Surface"):
+        images = []
+        for label, proxy in (("serial", serial_contour), ("distributed", distributed_contour)):
+            display = Show(proxy, view)
+            check(display.CoordinateShiftScaleMethod == DEFAULT_SHIFT_SCALE,
+                  "%s: ParaView's default Coordinate Shift Scale Method is %s (got %s)"
+                  % (representation, DEFAULT_SHIFT_SCALE, display.CoordinateShiftScaleMethod))
+            display.CoordinateShiftScaleMethod = shift_scale
+            display.ColorArrayName = ["POINTS", ""]
+            display.Representation = representation
+            display.DiffuseColor = [0.9, 0.6, 0.3]
+            display.Specular = 0.8
+            display.SpecularPower = 60.0
+            if representation == "Phong Surface":
+                display.PhongShininess = 60.0
+            images.append(li_testing.read_png(li_testing.screenshot(
+                view, "MPISurfaceNormalsSeams_contour_%s_%s_%s.np%d" % (
+                    representation.replace(" ", ""), shift_scale.replace(" ", ""), label, RANKS))))
+            Hide(proxy, view)
+            Delete(display)
+        difference = numpy.abs(images[0] - images[1]).max(axis=2)
+        differences[representation, shift_scale] = difference
+        passed, message = li_testing.compare_images(images[1], images[0])
+        print("np %d Wavelet -> Contour %s (%s) composited over the ranks against serial: max %.0f/255, %d pixels "
+              "over 1/255; %s" % (RANKS, representation, shift_scale, difference.max() * 255,
+                                  int(numpy.count_nonzero(difference > 1.5 / 255)), message))
+        check(numpy.count_nonzero(images[0].max(axis=2) > 0.2) > 1000, "the contour is in the picture")
         if representation == "Phong Surface":
-            display.PhongShininess = 60.0
-        images.append(li_testing.read_png(li_testing.screenshot(
-            view, "MPISurfaceNormalsSeams_contour_%s_%s.np%d" % (representation.replace(" ", ""), label, RANKS))))
-        Hide(proxy, view)
-        Delete(display)
-    difference = numpy.abs(images[0] - images[1]).max(axis=2)
-    differences[representation] = difference
-    passed, message = li_testing.compare_images(images[1], images[0])
-    print("np %d Wavelet -> Contour %s composited over the ranks against serial: max %.0f/255, %d pixels over "
-          "1/255; %s" % (RANKS, representation, difference.max() * 255, int(numpy.count_nonzero(
-              difference > 1.5 / 255)), message))
-    check(numpy.count_nonzero(images[0].max(axis=2) > 0.2) > 1000, "the contour is in the picture")
-    if representation == "Phong Surface":
-        check(passed, "contour: the composited Phong Surface equals the serial image (%s)" % message)
-phong, surface = differences["Phong Surface"], differences["Surface"]
+            check(passed, "contour: the composited Phong Surface (%s) matches the serial image (%s)"
+                  % (shift_scale, message))
+    if shift_scale == "Disable":
+        for representation in ("Phong Surface", "Surface"):
+            worst = differences[representation, shift_scale].max()
+            check(worst <= 1.0 / 255 + 1e-9, "contour: the composited %s equals the serial image within 1/255 when "
+                  "every rank uploads the serial run's vertices (max %.0f/255)" % (representation, worst * 255))
+phong, surface = differences["Phong Surface", DEFAULT_SHIFT_SCALE], differences["Surface", DEFAULT_SHIFT_SCALE]
 check(phong.max() <= max(surface.max(), 1.0 / 255) + 1e-9 and
       numpy.count_nonzero(phong > 1.5 / 255) <= numpy.count_nonzero(surface > 1.5 / 255),
-      "contour: the Phong Surface differs from serial no more than ParaView's Surface does (compositing)")
+      "contour: with ParaView's default vertex mapping the Phong Surface differs from serial no more than "
+      "ParaView's Surface does")
 Delete(view)
 del view
 
