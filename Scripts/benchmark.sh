@@ -69,8 +69,11 @@ echo "benchmark: $out.md, $out.csv, $out.png, ${out}Defaults.md, ${out}Defaults.
   "$here/Testing/Benchmarks/ReflectionVectors.md" "Reflection vectors and CPU Phong" "bash Scripts/benchmark.sh"
 
 # The Phong mapper against VTK's default mapper (llvmpipe under Xvfb), and the
-# mirror-reflection term's cost in one of the HDR environments.
-(cd "$here" && xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchPhongMapper" \
+# mirror-reflection term's cost in one of the HDR environments. -noreset: the
+# benchmark closes all its windows between sections, Xvfb resets when its
+# last client leaves, and at this screen size the reset server refused the
+# next section's window ("bad X server connection").
+(cd "$here" && xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$build/Testing/Benchmarks/BenchPhongMapper" \
   --out "$here/Testing/Benchmarks/PhongMapper" --environment Data/Environments/city.exr)
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotPhongMapper.py" "$here/Testing/Benchmarks/PhongMapper.csv" \
   "$here/Testing/Benchmarks/PhongMapper.png"

@@ -9,17 +9,23 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build-sanitize"}
 "$here/Scripts/cgal-meshes.sh" "$build/_deps/cgal-meshes"
+# -O1 -g1: the optimization the sanitizers' documentation suggests, and line
+# tables only, enough for symbolized reports. The longest unit to compile,
+# li/SurfaceNormals.cxx, takes 88 s instead of 183 s at RelWithDebInfo's
+# -O2 -g (on a 2-core machine).
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATION_SANITIZE=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DLOCALILLUMINATION_BUILD_PLUGIN=OFF -DLOCALILLUMINATION_BUILD_BENCHMARKS=OFF \
   -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
 tests=(Core/TestCore Filters/TestImplicitNormals Filters/TestPhongLobeSource Filters/TestPhongMapping
   Filters/TestPhongShading Filters/TestReflectionVectors Filters/TestSurfaceNormals
-  Filters/TestBadInput Filters/TestDeterminism Filters/TestArrayRecycler)
+  Filters/TestBadInput Filters/TestDeterminism Filters/TestArrayRecycler Filters/TestEnvironmentInput
+  IO/TestOpenImageIOReader)
 # Render tests: leak checks off (Mesa's llvmpipe keeps its JIT and screen
 # caches until exit, uninstrumented, so their leaks cannot be attributed).
 render=(Rendering/TestImageCompare Rendering/TestStockRendering Rendering/TestPhongMapper
-  Rendering/TestPhongMapperAccuracy)
+  Rendering/TestPhongMapperAccuracy Rendering/TestPhongEnvironment)
 all=("${tests[@]}" "${render[@]}")
 cmake --build "$build" -j"$(nproc)" --target "${all[@]##*/}"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -39,9 +45,14 @@ for t in "${tests[@]}"; do
     failed=$((failed + 1))
   fi
 done
+# TestPhongEnvironment: the tests that drive the mapper's C++ side (texture
+# conversion, upload, halving, bad images, the composite mapper's helpers,
+# uniform-only changes); its image comparisons against the CPU twin, which
+# spend their time in llvmpipe (uninstrumented), run in the test suite.
+declare -A filter=([TestPhongEnvironment]="PhongEnvironmentBadInput.*:PhongEnvironment.CompositeMapperAndTheMappersOwnTexture:PhongEnvironmentSpecialization.ValueChangesRebuildNothing")
 for t in "${render[@]}"; do
   if ASAN_OPTIONS="detect_leaks=0:abort_on_error=0" xvfb-run -a -s "-screen 0 1280x1024x24" \
-    "$build/Testing/$t" --gtest_brief=1; then
+    "$build/Testing/$t" --gtest_brief=1 --gtest_filter="${filter[${t##*/}]:-*}"; then
     passed=$((passed + 1))
   else
     echo "sanitize: ${t##*/} FAILED"

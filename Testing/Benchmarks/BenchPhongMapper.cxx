@@ -13,7 +13,11 @@
 // cost: the 1- and 16-light frames with the term on (Reflectivity 0.35), with
 // the environment present and Reflectivity 0, and without an environment, in
 // alternating rounds beside a control pair of two identical mappers, and the
-// CPU twin's (vtkPhongShading) time per point with and without the term. Not
+// CPU twin's (vtkPhongShading) time per point with and without the term, and
+// what bounds that cost on this renderer: VTK's own mapper with the term's
+// GLSL (Plugin/Rendering/glsl) added after its lighting, whole and in parts
+// (one texelFetch per fragment, the mapping arithmetic alone, one
+// hardware-filtered texture()). Not
 // a test: run it under xvfb-run on an otherwise idle machine (llvmpipe renders
 // on the CPU). Writes PREFIX.md and PREFIX.csv when --out is given.
 //
@@ -29,6 +33,10 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkOpenGLShaderProperty.h"
+#include "vtkOpenGLTexture.h"
+#include "vtkUniforms.h"
+#include "vtkTextureObject.h"
 #include "vtkNew.h"
 #include "vtkPhongMapper.h"
 #include "vtkPolyData.h"
@@ -42,6 +50,7 @@
 #include "vtkPointData.h"
 #include "vtkSphereSource.h"
 #include "vtkTexture.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <chrono>
@@ -435,6 +444,154 @@ void EnvironmentSection(vtkPolyData* mesh,
         << Fixed(t, 3) << ",,,\n";
   }
 }
+
+/// The GLSL from "//LI::Section <name>" to the next section line of `path`
+/// (the sections PhongShaderGenerator copies into the product's shader).
+std::string GlslSection(const std::string& path, const std::string& name)
+{
+  std::ifstream in(path);
+  std::string line, out;
+  bool inside = false;
+  while (std::getline(in, line))
+  {
+    if (line.rfind("//LI::Section ", 0) == 0)
+    {
+      inside = line == "//LI::Section " + name;
+      continue;
+    }
+    if (inside)
+    {
+      out += line + "\n";
+    }
+  }
+  if (out.empty())
+  {
+    std::cerr << "no section " << name << " in " << path << "\n";
+    std::exit(1);
+  }
+  return out;
+}
+
+/// 4. What bounds the term's cost here: VTK's default mapper (1 distant light)
+/// with GLSL added after its lighting, each variant's frame over the plain
+/// VTK frame in alternating rounds: one texelFetch per fragment (the least
+/// any per-fragment environment read costs), the mapping arithmetic alone,
+/// the arithmetic and one hardware-filtered texture() (a design that would
+/// give up the CPU twin's exact bilinear weights), and the product's own
+/// SampleEnvironment (which should cost what the term costs in vtkPhongMapper).
+void EnvironmentBoundSection(vtkPolyData* mesh,
+  vtkImageData* image,
+  int rounds,
+  int roundFrames,
+  std::ostream& md,
+  std::ostream& csv)
+{
+  const std::string glsl = LI_GLSL_DIR;
+  const std::string functions = GlslSection(glsl + "/PhongTerms.glsl", "SafeNormalize") +
+    GlslSection(glsl + "/PhongTerms.glsl", "Reflect") +
+    GlslSection(glsl + "/Environment.glsl", "EnvironmentDirection") +
+    GlslSection(glsl + "/Environment.glsl", "EquirectangularCoordinates") +
+    GlslSection(glsl + "/Environment.glsl", "BilinearLookup") +
+    GlslSection(glsl + "/Environment.glsl", "EquirectangularLookup") +
+    GlslSection(glsl + "/Environment.glsl", "SampleEnvironment");
+  // After VTK's lighting: the view vector and the (normalized, two-sided)
+  // normal of VTK's fragment shader, as vtkPhongMapper's li_v and n.
+  const std::string prelude = "  vec3 li_v = SafeNormalize(-vertexVC.xyz);\n"
+                              "  vec3 li_n = normalVCVSOutput;\n";
+  const std::string uv = "  vec2 li_uv = EquirectangularCoordinates(EnvironmentDirection("
+                         "li_environmentBasis, SafeNormalize(Reflect(li_v, li_n))));\n";
+  struct Variant
+  {
+    const char* key; // the CSV's mapper column
+    const char* name;
+    std::string code;
+    bool filtered;
+  };
+  const Variant variants[] = {
+    { "one texelFetch",
+      "one texelFetch per fragment, no arithmetic (the floor of any per-fragment read)",
+      "  gl_FragData[0].rgb += 0.35 * texelFetch(li_environment, min(ivec2(gl_FragCoord.xy), "
+      "li_environmentSize - 1), 0).rgb;\n",
+      false },
+    { "arithmetic alone",
+      "the mapping arithmetic alone (Reflect, SafeNormalize, frame, two atan; no fetch)",
+      uv + "  gl_FragData[0].rgb += 1e-6 * vec3(li_uv, 0.0);\n",
+      false },
+    { "arithmetic + texture()",
+      "the arithmetic + one hardware-filtered texture() (GL_LINEAR: not the twin's weights)",
+      uv + "  gl_FragData[0].rgb += 0.35 * texture(li_environment, li_uv).rgb;\n",
+      true },
+    { "SampleEnvironment",
+      "the product's SampleEnvironment (the arithmetic + 4 texelFetch, exact bilinear)",
+      "  gl_FragData[0].rgb += 0.35 * SampleEnvironment(Reflect(li_v, li_n));\n",
+      false },
+  };
+  int dims[3];
+  image->GetDimensions(dims);
+  const int size[2] = { dims[0], dims[1] };
+  float basis[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  const vtkIdType triangles = mesh->GetNumberOfPolys();
+  md << "\n### What bounds the term's cost on this renderer\n\nVTK's default mapper, 1 distant "
+        "light, with GLSL added after its lighting (the product's own functions, read from "
+        "`Plugin/Rendering/glsl`); each ratio is the frame over the plain VTK frame in "
+     << rounds << " alternating rounds of " << roundFrames
+     << " frames: median (interquartile range). The texture is the image as float texels ("
+     << image->GetNumberOfScalarComponents()
+     << " channels). Target for the whole term: at most 1.10.\n\n| added per fragment | ratio | "
+        "plain VTK ms |\n|---|---|---|\n";
+  Rig plain(mesh, Mapper::Vtk, 1);
+  struct Result
+  {
+    std::string key, name;
+    std::vector<std::pair<double, double>> rounds;
+  };
+  std::vector<Result> results;
+  for (const Variant& variant : variants)
+  {
+    Rig rig(mesh, Mapper::Vtk, 1);
+    vtkNew<vtkTexture> texture;
+    texture->SetInputData(image);
+    texture->SetColorModeToDirectScalars(); // float texels, not colours mapped to bytes
+    texture->SetInterpolate(variant.filtered);
+    texture->SetRepeat(true);
+    rig.actor->GetProperty()->SetTexture("li_environment", texture);
+    auto* shader = vtkOpenGLShaderProperty::SafeDownCast(rig.actor->GetShaderProperty());
+    shader->GetFragmentCustomUniforms()->SetUniform2i("li_environmentSize", size);
+    shader->GetFragmentCustomUniforms()->SetUniformMatrix3x3("li_environmentBasis", basis);
+    shader->AddFragmentShaderReplacement("void main()", true, functions + "void main()", false);
+    shader->AddFragmentShaderReplacement(
+      "//VTK::Light::Impl", true, "//VTK::Light::Impl\n//LI::Bound::Impl", false);
+    shader->AddFragmentShaderReplacement("//LI::Bound::Impl", false, prelude + variant.code, false);
+    rig.Frame(); // the new shader, the texture upload
+    auto* object = vtkOpenGLTexture::SafeDownCast(texture)->GetTextureObject();
+    if (!object || object->GetVTKDataType() != VTK_FLOAT)
+    {
+      std::cerr << "the bound's texture is not float\n";
+      std::exit(1);
+    }
+    results.push_back(
+      { variant.key, variant.name, AlternatingRounds(plain, rig, rounds, roundFrames) });
+  }
+  Rig control(mesh, Mapper::Vtk, 1);
+  results.push_back({ "control",
+    "nothing (control: a second plain VTK mapper)",
+    AlternatingRounds(plain, control, rounds, roundFrames) });
+  for (const auto& [key, name, list] : results)
+  {
+    std::vector<double> plainMs;
+    for (const auto& ab : list)
+    {
+      plainMs.push_back(ab.first);
+    }
+    const std::vector<double> ratios = RoundRatios(list);
+    md << "| " << name << " | " << Spread(ratios) << " | " << Fixed(Median(plainMs), 1) << " |\n";
+    for (std::size_t r = 0; r < ratios.size(); ++r)
+    {
+      csv << "environment-bound," << key << ",1,,," << triangles << ",per-fragment,"
+          << Fixed(ratios[r], 4) << ",,," << r + 1 << "\n";
+    }
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -646,6 +803,10 @@ int main(int argc, char* argv[])
   if (!environment.empty())
   {
     EnvironmentSection(mesh, environment, rounds, roundFrames, md, csv);
+    vtkNew<vtkOpenImageIOReader> reader;
+    reader->SetFileName(environment.c_str());
+    reader->Update();
+    EnvironmentBoundSection(mesh, reader->GetOutput(), rounds, roundFrames, md, csv);
   }
   std::string lightList;
   for (int count : lightCounts)

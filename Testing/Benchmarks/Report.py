@@ -261,6 +261,27 @@ if term:
            "yes" if high <= 1.10 else "no" if low > 1.10 else "within noise")
 else:
     missing("#14 reflection", term_target, "no environment rounds in PhongMapper.csv")
+# The bound beside that target: VTK's own mapper with parts of the term's GLSL
+# added (table "environment-bound"), each over the plain VTK frame.
+bound = {}
+for r in mapper:
+    if r["table"] == "environment-bound":
+        bound.setdefault(r["mapper"], []).append(float(r["ms"]))
+bound_target = ("mirror reflection, the bound beside the 10% target: the equirectangular mapping's arithmetic alone "
+                "(the twin's Reflect, normalization, frame and two atan, no texel read; VTK's mapper + that / plain "
+                "VTK), and one texelFetch per fragment alone (the floor of any read)")
+if all(key in bound for key in ("arithmetic alone", "one texelFetch", "control")):
+    low, median, high = (quantile(bound["arithmetic alone"], q) for q in (0.25, 0.5, 0.75))
+    others = "; ".join("%s %s" % (key, fmt(quantile(bound[key], 0.5)))
+                       for key in ("one texelFetch", "arithmetic + texture()", "SampleEnvironment") if key in bound)
+    target("#14 reflection", bound_target,
+           "arithmetic alone: ratio %s, interquartile range %s to %s (%s; control %s to %s)" % (
+               fmt(median), fmt(low), fmt(high), others, fmt(min(bound["control"])), fmt(max(bound["control"]))),
+           "arithmetic alone above the target" if low > 1.10 else
+           "arithmetic alone below the target" if high <= 1.10 else
+           "arithmetic alone at the target (within noise): nothing left for the read")
+else:
+    missing("#14 reflection", bound_target, "no environment-bound rounds in PhongMapper.csv")
 for lights in ("1", "16"):
     kr0_target = ("mirror reflection, %s light%s: nothing measurable with kr = 0 (environment present / plain "
                   "within the control pair's range)" % (lights, "" if lights == "1" else "s"))
