@@ -337,21 +337,20 @@ std::string Spread(const std::vector<double>& ratios)
 /// 3. The mirror-reflection term: frames with it on, with the environment
 /// present and Reflectivity 0, without an environment, and a control pair of
 /// two identical mappers (how far two equal rigs drift apart in this run);
-/// then the CPU twin's time per point. Appends to md and csv.
+/// then the CPU twin's time per point. `image` was read from `file`.
+/// Appends to md and csv.
 void EnvironmentSection(vtkPolyData* mesh,
   const std::string& file,
+  vtkImageData* image,
   int rounds,
   int roundFrames,
   std::ostream& md,
   std::ostream& csv)
 {
-  vtkNew<vtkOpenImageIOReader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
   vtkNew<vtkTexture> texture;
-  texture->SetInputConnection(reader->GetOutputPort());
+  texture->SetInputData(image);
   int dims[3];
-  reader->GetOutput()->GetDimensions(dims);
+  image->GetDimensions(dims);
   const vtkIdType triangles = mesh->GetNumberOfPolys();
   md << "\n## Mirror reflection: the environment term's cost, " << triangles
      << " triangles at 1024x1024, `" << file.substr(file.find_last_of('/') + 1) << "` (" << dims[0]
@@ -802,10 +801,10 @@ int main(int argc, char* argv[])
   }
   if (!environment.empty())
   {
-    EnvironmentSection(mesh, environment, rounds, roundFrames, md, csv);
-    vtkNew<vtkOpenImageIOReader> reader;
+    vtkNew<vtkOpenImageIOReader> reader; // read once, for both sections
     reader->SetFileName(environment.c_str());
     reader->Update();
+    EnvironmentSection(mesh, environment, reader->GetOutput(), rounds, roundFrames, md, csv);
     EnvironmentBoundSection(mesh, reader->GetOutput(), rounds, roundFrames, md, csv);
   }
   std::string lightList;

@@ -246,10 +246,14 @@ else:
     missing("#5 mapper", sixteen, "no 16-light frames in PhongMapper.csv")
 
 # --- issue #14: the mirror-reflection term (PhongMapper.csv, table "environment") ---
-environment = {}
+# "environment-bound": VTK's own mapper with parts of the term's GLSL added,
+# each over the plain VTK frame (the bound beside the 10% target).
+environment, bound = {}, {}
 for r in mapper:
     if r["table"] == "environment":
         environment.setdefault((r["mapper"], r["lights"]), []).append(float(r["ms"]))
+    elif r["table"] == "environment-bound":
+        bound.setdefault(r["mapper"], []).append(float(r["ms"]))
 term_target = "mirror reflection: the term adds at most 10% to the 1-light frame (term on / plain <= 1.10)"
 term = environment.get(("term on", "1"))
 if term:
@@ -261,12 +265,6 @@ if term:
            "yes" if high <= 1.10 else "no" if low > 1.10 else "within noise")
 else:
     missing("#14 reflection", term_target, "no environment rounds in PhongMapper.csv")
-# The bound beside that target: VTK's own mapper with parts of the term's GLSL
-# added (table "environment-bound"), each over the plain VTK frame.
-bound = {}
-for r in mapper:
-    if r["table"] == "environment-bound":
-        bound.setdefault(r["mapper"], []).append(float(r["ms"]))
 bound_target = ("mirror reflection, the bound beside the 10% target: the equirectangular mapping's arithmetic alone "
                 "(the twin's Reflect, normalization, frame and two atan, no texel read; VTK's mapper + that / plain "
                 "VTK), and one texelFetch per fragment alone (the floor of any read)")
