@@ -50,7 +50,7 @@ if(LOCALILLUMINATION_BUILD_PLUGIN)
 else()
   find_package(VTK REQUIRED COMPONENTS ${_li_vtk_components})
 endif()
-message(STATUS "LocalIllumination: VTK ${VTK_VERSION}")
+include(LocalIlluminationVtkCompatibility)
 
 # The VTK-free core.
 add_subdirectory(Filters/Core)

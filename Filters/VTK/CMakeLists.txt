@@ -13,6 +13,9 @@ vtk_module_add_module(LocalIllumination::Filters
   CLASSES ${classes}
   HEADERS EnvironmentInput.h PhongMapping.h
   SOURCES EnvironmentInput.cxx PhongMapping.cxx LightingInputs.cxx ArrayRecycler.cxx SeamExchange.cxx
-  PRIVATE_HEADERS ArrayRecycler.h CompositeLeaves.h LightingInputs.h NormalsOutput.h SeamExchange.h)
+  PRIVATE_HEADERS ArrayRecycler.h CompositeLeaves.h LightingInputs.h NormalsOutput.h SeamExchange.h
+    VtkCompatibility.h)
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})
+vtk_module_definitions(LocalIllumination::Filters PRIVATE
+  LOCALILLUMINATION_VTK_HAS_CHECK_ABORT=$<BOOL:${LOCALILLUMINATION_VTK_HAS_CHECK_ABORT}>)

@@ -9,6 +9,8 @@
 #ifndef LI_VTK_LIGHTING_INPUTS_H
 #define LI_VTK_LIGHTING_INPUTS_H
 
+#include "VtkCompatibility.h"
+
 #include "li/PhongShading.h"
 
 #include "vtkAlgorithm.h"
@@ -132,7 +134,7 @@ bool ForChunks(vtkAlgorithm* self, vtkIdType n, double base, double scale, Body&
   for (vtkIdType begin = 0; begin < n; begin += chunk)
   {
     self->UpdateProgress(base + scale * static_cast<double>(begin) / static_cast<double>(n));
-    if (self->CheckAbort())
+    if (li::vtk::CheckAbort(self))
     {
       return false;
     }

@@ -2,6 +2,7 @@
 #include "vtkImplicitNormals.h"
 
 #include "NormalsOutput.h"
+#include "VtkCompatibility.h"
 
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -61,7 +62,7 @@ vtkIdType FillNormals(vtkDataSet* input,
     if (i % progressStride == 0)
     {
       self->UpdateProgress(static_cast<double>(i) / n);
-      if (self->CheckAbort())
+      if (li::vtk::CheckAbort(self))
       {
         break;
       }
@@ -144,7 +145,7 @@ int vtkImplicitNormals::RequestData(vtkInformation*,
       FillNormals(input, this->ImplicitFunction, this->FlipNormals, array.Get(), mask.Get(), this);
     normals = array;
   }
-  if (this->CheckAbort())
+  if (li::vtk::CheckAbort(this))
   {
     return 1;
   }

@@ -4,6 +4,7 @@
 #include "ArrayRecycler.h"
 #include "NormalsOutput.h"
 #include "SeamExchange.h"
+#include "VtkCompatibility.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -821,7 +822,7 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
       return 0;
     }
     output->SetDataSet(it, result);
-    if (this->CheckAbort())
+    if (li::vtk::CheckAbort(this))
     {
       break;
     }
@@ -844,7 +845,7 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   const std::function<bool(double)> progress = [&](double f)
   {
     this->UpdateProgress(progressBegin + f * (progressEnd - progressBegin));
-    return !this->CheckAbort();
+    return !li::vtk::CheckAbort(this);
   };
 
   // --- Input: points as float or double, the polygons (cached with the topology)
@@ -1121,7 +1122,7 @@ int vtkSurfaceNormals::ExecuteWithSeams(vtkPolyData* input, vtkPolyData* output,
   const std::function<bool(double)> progress = [&](double f)
   {
     this->UpdateProgress(0.9 * f);
-    return !this->CheckAbort();
+    return !li::vtk::CheckAbort(this);
   };
 
   // --- The piece's edges and local orientation (kept in the block's cache)
