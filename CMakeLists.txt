@@ -45,6 +45,20 @@ if(LOCALILLUMINATION_BUILD_PLUGIN)
   # ParaView's config needs Python found first (VTK::Python), and a component
   # list: a bare find_package(ParaView) asks for Qt5 development files.
   find_package(Python3 COMPONENTS Interpreter Development)
+  # Debian 13's ParaView 5.13: its VTK's targets link hdf5::hdf5 and
+  # NetCDF::NetCDF, but its config finds neither when only RemotingViews is
+  # requested. Provide them (nothing happens where they are absent or
+  # already defined, as with ParaView 5.11).
+  if(NOT TARGET hdf5::hdf5)
+    find_package(HDF5 QUIET COMPONENTS C HL)
+  endif()
+  if(NOT TARGET NetCDF::NetCDF)
+    find_package(netCDF CONFIG QUIET)
+    if(TARGET netCDF::netcdf)
+      add_library(NetCDF::NetCDF INTERFACE IMPORTED)
+      target_link_libraries(NetCDF::NetCDF INTERFACE netCDF::netcdf)
+    endif()
+  endif()
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
   find_package(VTK REQUIRED COMPONENTS ${_li_vtk_components})
 else()

@@ -96,9 +96,13 @@ mount_system() { # mount_system ROOT
   cp -L /etc/resolv.conf "$r/etc/resolv.conf" 2>/dev/null || true
 }
 
-# The recipe: what the chroot's contents depend on. A different recipe
-# (a changed package list or step) makes the chroot again.
-recipe=$(cat "$here/Scripts/chroot.sh" "$here/Scripts/setup.sh" | sha1sum | cut -c1-16)
+# The recipe: what the chroot's contents depend on, the release and its
+# package list (Scripts/setup.sh's). A different recipe makes the chroot
+# again. Raise the version when a step of prepare() changes.
+recipe_version=1
+flags=()
+[ "$flavour" = vtk ] && flags+=(--vtk-only)
+recipe="$recipe_version $suite $(bash "$here/Scripts/setup.sh" "${flags[@]}" --list-packages "$suite")"
 
 prepare() {
   if [ -f "$root/.li-recipe" ] && [ "$(cat "$root/.li-recipe")" = "$recipe" ]; then
@@ -128,10 +132,8 @@ prepare() {
   bind "$here" "$partial$here"
   # Scripts/setup.sh installs its list for the chroot's release (and applies
   # that release's packaging workarounds).
-  local setup_flags=(--install-only)
-  [ "$flavour" = vtk ] && setup_flags+=(--vtk-only)
   chroot "$partial" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
-    bash "$here/Scripts/setup.sh" "${setup_flags[@]}"
+    bash "$here/Scripts/setup.sh" "${flags[@]}" --install-only
   chroot "$partial" apt-get clean
   unmount_all
   echo "$recipe" >"$partial/.li-recipe"
@@ -151,8 +153,6 @@ if [ $# -gt 0 ]; then
   exit
 fi
 # The default: what CI runs there.
-flags=()
-[ "$flavour" = vtk ] && flags+=(--vtk-only)
 chroot "$root" "${env_in[@]}" bash "$here/Scripts/test.sh" "${flags[@]}" "$build"
 if [ "$flavour" = paraview ]; then
   chroot "$root" "${env_in[@]}" bash "$here/Scripts/demo.sh" --build "$build" "$build/demo.png"

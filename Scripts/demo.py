@@ -25,7 +25,7 @@ import localillumination  # noqa: E402  (the plugin's Python module)
 
 # The mesh is y up, facing -x, about one unit across and centred on the origin.
 bunny = XMLPolyDataReader(FileName=[os.path.join(here, "..", "Data", "Meshes", "bunny00.vtp")])
-normals = SurfaceNormals(Input=bunny)  # Max weighting, splitting at 30 degrees
+normals = WeightedSurfaceNormals(Input=bunny)  # Max weighting, splitting at 30 degrees
 normals.UpdatePipeline()
 
 view = CreateRenderView()

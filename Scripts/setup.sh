@@ -10,21 +10,28 @@
 #                         the modules, the Python package and their tests,
 #                         no plugin (libvtk9-dev conflicts with paraview-dev)
 #   --install-only        install the packages, build nothing
+#   --list-packages [RELEASE]  print the package list (of RELEASE, default
+#                         this machine's) and exit (Scripts/chroot.sh's recipe)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 vtk_only=0
 install_only=0
+list_only=0
+release=$(. /etc/os-release && echo "${VERSION_CODENAME:-unknown}")
 while [ $# -gt 0 ]; do
   case "$1" in
     --vtk-only) vtk_only=1; shift ;;
     --install-only) install_only=1; shift ;;
+    --list-packages)
+      list_only=1
+      shift
+      if [ $# -gt 0 ] && [[ $1 != --* ]]; then release=$1; shift; fi ;;
     *) break ;;
   esac
 done
 build=${1:-"$here/build"}
 shift $(($# > 0 ? 1 : 0))
 
-release=$(. /etc/os-release && echo "${VERSION_CODENAME:-unknown}")
 common=(build-essential cmake libglm-dev libopenimageio-dev openimageio-tools
   googletest libgtest-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri)
 case "$release/$vtk_only" in
@@ -33,15 +40,17 @@ case "$release/$vtk_only" in
       paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
       qtbase5-dev qttools5-dev qttools5-dev-tools qtxmlpatterns5-dev-tools python3-matplotlib) ;;
   trixie/0)
-    # libfreetype-dev: paraview-dev 5.13 does not depend on it, but its VTK's
-    # CMake config needs Freetype::Freetype. libhdf5-openmpi-dev and
-    # libnetcdf-dev: its VTK's config needs hdf5::hdf5 and NetCDF::NetCDF
-    # (CMakeLists.txt finds them before ParaView). qt6-documentation-tools:
+    # libfreetype-dev, libdouble-conversion-dev: paraview-dev 5.13 does not
+    # depend on them, but its VTK's CMake config needs Freetype::Freetype and
+    # double-conversion. libhdf5-openmpi-dev and libnetcdf-dev: its VTK's
+    # config needs hdf5::hdf5 and NetCDF::NetCDF (CMakeLists.txt finds them
+    # before ParaView). python3-dev: ParaView's config needs Python3's
+    # development component. qt6-documentation-tools:
     # qhelpgenerator, for the plugin's help pages. No clang-format: the
     # formatting is decided by Debian 12's clang-format 14 (Testing/CMakeLists.txt).
     packages=("${common[@]}" clang libclang-rt-19-dev
       paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev libfreetype-dev
-      libhdf5-openmpi-dev libnetcdf-dev qt6-base-dev qt6-tools-dev qt6-tools-dev-tools
+      libhdf5-openmpi-dev libnetcdf-dev libdouble-conversion-dev python3-dev qt6-base-dev qt6-tools-dev qt6-tools-dev-tools
       qt6-documentation-tools python3-matplotlib) ;;
   bookworm/1)
     packages=("${common[@]}" libvtk9-dev python3-dev) ;;
@@ -49,6 +58,10 @@ case "$release/$vtk_only" in
     echo "setup: Debian 12 (bookworm) or 13 (trixie) expected, found '$release'$([ $vtk_only = 1 ] && echo ' (--vtk-only: Debian 12 only)')" >&2
     exit 1 ;;
 esac
+if [ "$list_only" = 1 ]; then
+  echo "${packages[*]}"
+  exit 0
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -68,13 +81,10 @@ if [ "$release/$vtk_only" = trixie/0 ]; then
   # file. A symlink X.so -> the installed name, for each one that is missing.
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo=sudo
-  for d in /usr/lib/python3/dist-packages/vtkmodules /usr/lib/python3/dist-packages/paraview/modules; do
-    [ -d "$d" ] || continue
-    for f in "$d"/*.cpython-*.so; do
-      [ -e "$f" ] || continue
-      link="${f%%.cpython-*}.so"
-      [ -e "$link" ] || $sudo ln -s "$(basename "$f")" "$link"
-    done
+  find /usr/lib/python3/dist-packages/vtkmodules /usr/lib/python3/dist-packages/paraview \
+    -name '*.cpython-*.so' 2>/dev/null | while read -r f; do
+    link="${f%%.cpython-*}.so"
+    [ -e "$link" ] || $sudo ln -s "$(basename "$f")" "$link"
   done
 fi
 [ "$install_only" = 1 ] && exit 0

@@ -14,6 +14,13 @@ if(LOCALILLUMINATION_WRAP_PYTHON)
     INITIALIZERS LocalIlluminationImportPython
     EXTRA_INCLUDES LocalIlluminationPythonImport.h)
 endif()
+# The plugin never replaces a proxy ParaView ships; the Surface Normals
+# filter is WeightedSurfaceNormals, and its old name SurfaceNormals stays an
+# alias only where ParaView has no filter of that name (5.11).
+set(_li_legacy_xml)
+if(ParaView_VERSION VERSION_LESS 5.12)
+  set(_li_legacy_xml LocalIlluminationLegacy.xml)
+endif()
 paraview_add_plugin(LocalIllumination
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
@@ -25,6 +32,7 @@ paraview_add_plugin(LocalIllumination
     LocalIlluminationIO.xml
     LocalIlluminationLights.xml
     LocalIlluminationRepresentations.xml
+    ${_li_legacy_xml}
   PYTHON_MODULES localillumination.py
   # ParaView's help pages of every proxy and property, from the XML's
   # <Documentation> (needs Qt5 Help, from Scripts/setup.sh).

@@ -166,11 +166,14 @@
       </Hints>
     </SourceProxy>
     <!-- ================================================================ -->
-    <SourceProxy class="vtkSurfaceNormals" name="SurfaceNormals" label="Surface Normals">
+    <!-- Named WeightedSurfaceNormals, not SurfaceNormals: ParaView 5.13 ships a
+         filters/SurfaceNormals (its menu's "Surface Normals"), which a plugin
+         proxy of that name would replace. -->
+    <SourceProxy class="vtkSurfaceNormals" name="WeightedSurfaceNormals" label="Weighted Surface Normals">
       <Documentation
         short_help="Point and cell normals of polygon meshes: four weightings, splitting, orientation."
         long_help="Point normals as weighted sums of face normals (uniform, area, angle or Max 1999), with feature-angle splitting, consistent and outward orientation; never NaN.">
-        Surface Normals computes point normals of polygon meshes as the
+        Weighted Surface Normals (vtkSurfaceNormals) computes point normals of polygon meshes as the
         normalized, weighted sum of the normals of the faces around each point,
         and optionally cell normals. Max weighting (the default) is exact for
         points on a sphere. Sharp edges (above Feature Angle) can split points;

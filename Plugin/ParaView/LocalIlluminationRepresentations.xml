@@ -1,19 +1,11 @@
 <ServerManagerConfiguration>
-  <ProxyGroup name="representations">
-    <!-- The "Phong Surface" representation: ParaView's Surface with its
-         mappers replaced by vtkCompositePhongMapper. -->
-    <RepresentationProxy name="PhongSurfaceRepresentation" class="vtkPhongSurfaceRepresentation"
-      processes="client|renderserver|dataserver" base_proxygroup="representations"
-      base_proxyname="SurfaceRepresentation">
-      <Documentation>
-        The surface lit by the lecture's Phong model on the GPU: global ambient,
-        ambient-only, point, distant and spot lights with separate ambient,
-        diffuse and specular colours (see the extended Light Inspector),
-        attenuation 1/(a + b q + c q^2), spot exponent, unbounded shininess,
-        clamped to [0, 1]; optionally the mirror reflection of the view's environment
-        (Reflectivity).
-      </Documentation>
-      <DoubleVectorProperty name="PhongShininess" label="Phong Shininess" command="SetPhongShininess"
+  <ProxyGroup name="localillumination_settings">
+    <!-- The settings of the Phong mappers (vtkPhongSettings): one object that
+         the Phong Surface representation gives to all of its mappers; the
+         representation exposes these properties (PhongSettings subproxy). -->
+    <Proxy name="PhongSettings" class="vtkPhongSettings" processes="client|renderserver|dataserver">
+      <Documentation>The Phong Surface's lighting settings.</Documentation>
+      <DoubleVectorProperty name="Shininess" label="Phong Shininess" command="SetShininess"
         number_of_elements="1" default_values="-1">
         <Documentation>
           Shininess alpha of the specular term, unbounded (the Specular Power of
@@ -29,7 +21,7 @@
         </EnumerationDomain>
         <Documentation>Phong max(0, r.v)^alpha or Blinn-Phong max(0, n.h)^alpha. Default: Phong.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="PhongInterpolation" label="Phong Interpolation" command="SetPhongInterpolation"
+      <IntVectorProperty name="Interpolation" label="Phong Interpolation" command="SetInterpolation"
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry text="Per Fragment" value="0" />
@@ -37,10 +29,22 @@
         </EnumerationDomain>
         <Documentation>Evaluate the model per fragment (Phong shading) or per vertex (Gouraud). Default: Per Fragment.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ClampColor" label="Clamp Color" command="SetClamp"
-        number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool" />
-        <Documentation>Clamp the colour to [0, 1] per channel. Default: on.</Documentation>
+      <IntVectorProperty name="Clamp" label="Clamp Color" command="SetClamp"
+        number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry text="Off" value="0" />
+          <Entry text="On" value="1" />
+          <Entry text="Automatic" value="2" />
+        </EnumerationDomain>
+        <Documentation>
+          Where the colour is clamped to [0, 1] per channel. Automatic: in the shader while the view
+          draws into an 8-bit frame (where the clamp is what the frame does anyway), and not in the
+          shader while it draws into a floating-point frame, as with Tone Mapping or Use Ambient
+          Occlusion: those passes then see the model's unclamped colour, as they see ParaView's own
+          Surface's, and the frame is clamped where it becomes 8-bit. On: always in the shader (the
+          lecture's model; the passes then see values in [0, 1]). Off: never in the shader.
+          Default: Automatic.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UseGlobalAmbient" label="Use Global Ambient" command="SetUseGlobalAmbient"
         number_of_elements="1" default_values="0">
@@ -65,11 +69,40 @@
           added before the clamp. Default: 0 0 0 (no reflection, no extra shader code).
         </Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ShaderSpecialization" label="Shader Specialization" command="SetSpecialization"
+      <IntVectorProperty name="Specialization" label="Shader Specialization" command="SetSpecialization"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Generate only the shader code the scene needs (on), or one all-features shader (off). Default: on.</Documentation>
       </IntVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+  <ProxyGroup name="representations">
+    <!-- The "Phong Surface" representation: ParaView's Surface with its
+         mappers replaced by vtkCompositePhongMapper. -->
+    <RepresentationProxy name="PhongSurfaceRepresentation" class="vtkPhongSurfaceRepresentation"
+      processes="client|renderserver|dataserver" base_proxygroup="representations"
+      base_proxyname="SurfaceRepresentation">
+      <Documentation>
+        The surface lit by the lecture's Phong model on the GPU: global ambient,
+        ambient-only, point, distant and spot lights with separate ambient,
+        diffuse and specular colours (see the extended Light Inspector),
+        attenuation 1/(a + b q + c q^2), spot exponent, unbounded shininess,
+        clamped to [0, 1]; optionally the mirror reflection of the view's environment
+        (Reflectivity).
+      </Documentation>
+      <SubProxy command="SetPhongSettings">
+        <Proxy name="PhongSettings" proxygroup="localillumination_settings" proxyname="PhongSettings" />
+        <ExposedProperties>
+          <Property name="Shininess" exposed_name="PhongShininess" />
+          <Property name="SpecularModel" />
+          <Property name="Interpolation" exposed_name="PhongInterpolation" />
+          <Property name="Clamp" exposed_name="ClampColor" />
+          <Property name="UseGlobalAmbient" />
+          <Property name="GlobalAmbient" />
+          <Property name="Reflectivity" />
+          <Property name="Specialization" exposed_name="ShaderSpecialization" />
+        </ExposedProperties>
+      </SubProxy>
     </RepresentationProxy>
 
     <Extension name="GeometryRepresentation">

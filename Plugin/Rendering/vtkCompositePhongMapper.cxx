@@ -1,163 +1,208 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCompositePhongMapper.h"
 
-#include "PhongMapperSettings.h"
-#include "PhongShaderGenerator.h"
+#include "PhongMapperCore.h"
+#include "PhongOverrides.h"
+#include "vtkPhongSettings.h"
 
+#if LOCALILLUMINATION_VTK_COMPOSITE_DELEGATORS
+#include "vtkOpenGLBatchedPolyDataMapper.h"
+#include "vtkOpenGLCompositePolyDataMapperDelegator.h"
+#else
 // vtkCompositeMapperHelper2.h uses vtkHardwareSelector and OpenGL types
 // without including their headers (VTK 9.2): include them first.
 #include "vtkHardwareSelector.h"
 #include "vtk_glew.h"
 
-#include "vtkActor.h"
 #include "vtkCompositeMapperHelper2.h"
-#include "vtkObjectFactory.h"
-#include "vtkOpenGLHelper.h"
-#include "vtkOpenGLVertexBufferObject.h"
-#include "vtkOpenGLVertexBufferObjectGroup.h"
-#include "vtkPointData.h"
-#include "vtkPolyData.h"
-#include "vtkShaderProgram.h"
-#include "vtkShaderProperty.h"
+#endif
 
-#include <algorithm>
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLVertexBufferObject.h"
 
 namespace
 {
-/// The helper: a vtkCompositeMapperHelper2 (itself a vtkOpenGLPolyDataMapper)
-/// with vtkPhongMapper's overrides, through the shared PhongMapperCore.
-class vtkCompositePhongMapperHelper : public vtkCompositeMapperHelper2
+
+/**
+ * The mapper of a group of blocks: VTK's (`Base`: vtkCompositeMapperHelper2
+ * on VTK 9.2, vtkOpenGLBatchedPolyDataMapper on VTK 9.3 and later) with
+ * vtkPhongMapper's overrides, reading the settings of the composite mapper
+ * that made it.
+ */
+template<typename Base>
+class PhongBlockMapper : public Base
 {
 public:
-  static vtkCompositePhongMapperHelper* New();
-  vtkTypeMacro(vtkCompositePhongMapperHelper, vtkCompositeMapperHelper2);
+  static PhongBlockMapper* New()
+  {
+    auto* mapper = new PhongBlockMapper;
+    mapper->InitializeObjectBase();
+    return mapper;
+  }
+  vtkTypeMacro(PhongBlockMapper, Base);
 
-  void Share(const std::shared_ptr<li::vtk::PhongSettings>& settings,
+  /// The composite mapper whose settings and statistics this one uses; it
+  /// owns this mapper and outlives it.
+  void SetOwner(vtkCompositePhongMapper* owner,
     const std::shared_ptr<li::vtk::PhongStatistics>& statistics)
   {
-    this->Core.Settings = settings;
-    this->Core.Statistics = statistics;
+    this->Owner = owner;
+    this->Statistics = statistics;
+    this->Core.reset(new li::vtk::PhongMapperCore(*statistics));
   }
 
 protected:
-  vtkCompositePhongMapperHelper() = default;
-  ~vtkCompositePhongMapperHelper() override = default;
+  PhongBlockMapper() = default;
+  ~PhongBlockMapper() override = default;
 
-  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override
+  {
+    // Blocks may override the colour: ka and kd always come from VTK's
+    // per-fragment colours.
+    return li::vtk::PhongOverrides::GetNeedToRebuildShaders(this,
+      *this->Core,
+      this->Owner->GetSettings(),
+      true,
+      cellBO,
+      ren,
+      actor,
+      [&] { return this->Base::GetNeedToRebuildShaders(cellBO, ren, actor); });
+  }
+
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
     vtkRenderer* ren,
-    vtkActor* act) override;
+    vtkActor* actor) override
+  {
+    this->Base::ReplaceShaderValues(shaders, ren, actor);
+    li::vtk::PhongOverrides::ShadersBuilt(this, *this->Core, shaders);
+  }
+
   void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders,
     vtkRenderer* ren,
-    vtkActor* act) override;
+    vtkActor* actor) override
+  {
+    li::vtk::PhongOverrides::ReplaceShaderLight(
+      this, *this->Core, shaders, [&] { this->Base::ReplaceShaderLight(shaders, ren, actor); });
+  }
+
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO,
     vtkRenderer* ren,
-    vtkActor* act) override;
-  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
-  void ReleaseGraphicsResources(vtkWindow* window) override;
+    vtkActor* actor) override
+  {
+    li::vtk::PhongOverrides::SetLightingShaderParameters(*this->Core,
+      cellBO,
+      [&] { this->Base::SetLightingShaderParameters(cellBO, ren, actor); });
+  }
 
-  li::vtk::PhongMapperCore Core;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override
+  {
+    this->Core->Finish();
+    this->Base::RenderPieceFinish(ren, actor);
+  }
+
+  void ReleaseGraphicsResources(vtkWindow* window) override
+  {
+    this->Core->ReleaseGraphicsResources(window);
+    this->Base::ReleaseGraphicsResources(window);
+  }
+
+  vtkCompositePhongMapper* Owner = nullptr;
+  std::shared_ptr<li::vtk::PhongStatistics> Statistics;
+  std::unique_ptr<li::vtk::PhongMapperCore> Core;
 
 private:
-  vtkCompositePhongMapperHelper(const vtkCompositePhongMapperHelper&) = delete;
-  void operator=(const vtkCompositePhongMapperHelper&) = delete;
+  friend struct li::vtk::PhongOverrides;
+  PhongBlockMapper(const PhongBlockMapper&) = delete;
+  void operator=(const PhongBlockMapper&) = delete;
 };
 
-vtkStandardNewMacro(vtkCompositePhongMapperHelper);
+#if LOCALILLUMINATION_VTK_COMPOSITE_DELEGATORS
+using PhongBatchedMapper = PhongBlockMapper<vtkOpenGLBatchedPolyDataMapper>;
 
-// --- overrides --------------------------------------------------------------
-
-bool vtkCompositePhongMapperHelper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
-  vtkRenderer* ren,
-  vtkActor* actor)
+/// VTK's OpenGL delegator with a PhongBatchedMapper as its delegate.
+class PhongDelegator : public vtkOpenGLCompositePolyDataMapperDelegator
 {
-  // First: the superclass updates the primitive's light complexity.
-  const bool vtkRebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
+public:
+  static PhongDelegator* New();
+  vtkTypeMacro(PhongDelegator, vtkOpenGLCompositePolyDataMapperDelegator);
 
-  li::vtk::PhongPrimitiveState state;
-  const bool tubesOrSpheres = this->DrawingTubesOrSpheres(cellBO, actor);
-  state.Lit = li::vtk::IsLitByVtk(actor,
-    cellBO.PrimitiveType == PrimitiveTris || cellBO.PrimitiveType == PrimitiveTriStrips,
-    this->CurrentInput->GetPointData()->GetNormals() != nullptr,
-    tubesOrSpheres);
-  state.HaveNormals = this->PrimitiveInfo[&cellBO].LastLightComplexity > 0;
-  state.PerVertexPossible = this->VBOs->GetNumberOfComponents("normalMC") == 3 && !tubesOrSpheres &&
-    !this->DrawingEdges(ren, actor) && !this->HaveWideLines(ren, actor) &&
-    !actor->GetShaderProperty()->HasGeometryShaderCode();
-  state.VtkColors = true; // blocks may override the colour
-
-  std::string error, warning;
-  const bool phongRebuild = this->Core.NeedRebuild(&cellBO, ren, actor, state, error, warning);
-  if (!error.empty())
+  void SetOwner(vtkCompositePhongMapper* owner,
+    const std::shared_ptr<li::vtk::PhongStatistics>& statistics)
   {
-    vtkErrorMacro(<< error);
+    static_cast<PhongBatchedMapper*>(this->GLDelegate)->SetOwner(owner, statistics);
   }
-  if (!warning.empty())
+
+protected:
+  PhongDelegator()
   {
-    vtkWarningMacro(<< warning);
+    // The superclass made a vtkOpenGLBatchedPolyDataMapper; the smart
+    // pointer Delegate owns ours instead.
+    auto* phong = PhongBatchedMapper::New();
+    this->GLDelegate = phong;
+    this->Delegate = vtk::TakeSmartPointer<vtkPolyDataMapper>(phong);
   }
-  return vtkRebuild || phongRebuild;
-}
+  ~PhongDelegator() override = default;
 
-void vtkCompositePhongMapperHelper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
-{
-  this->Core.Finish();
-  this->Superclass::RenderPieceFinish(ren, actor);
-}
+private:
+  PhongDelegator(const PhongDelegator&) = delete;
+  void operator=(const PhongDelegator&) = delete;
+};
 
-void vtkCompositePhongMapperHelper::ReleaseGraphicsResources(vtkWindow* window)
-{
-  this->Core.ReleaseGraphicsResources(window);
-  this->Superclass::ReleaseGraphicsResources(window);
-}
-
-void vtkCompositePhongMapperHelper::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders,
-  vtkRenderer* ren,
-  vtkActor* actor)
-{
-  this->Superclass::ReplaceShaderValues(shaders, ren, actor);
-  this->Core.ShadersBuilt(this->LastBoundBO, shaders);
-}
-
-void vtkCompositePhongMapperHelper::ReplaceShaderLight(
-  std::map<vtkShader::Type, vtkShader*> shaders,
-  vtkRenderer* ren,
-  vtkActor* actor)
-{
-  if (!this->Core.ReplaceShaderLight(this->LastBoundBO, shaders))
-  {
-    this->Superclass::ReplaceShaderLight(shaders, ren, actor);
-  }
-}
-
-void vtkCompositePhongMapperHelper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO,
-  vtkRenderer* ren,
-  vtkActor* actor)
-{
-  if (!this->Core.SetUniforms(&cellBO, cellBO.Program))
-  {
-    this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
-  }
-}
+vtkStandardNewMacro(PhongDelegator);
+#else
+using PhongHelper = PhongBlockMapper<vtkCompositeMapperHelper2>;
+#endif
 
 } // namespace
 
 vtkStandardNewMacro(vtkCompositePhongMapper);
 
 vtkCompositePhongMapper::vtkCompositePhongMapper()
-  : Settings(std::make_shared<li::vtk::PhongSettings>())
+  : Settings(vtkSmartPointer<vtkPhongSettings>::New())
   , Statistics(std::make_shared<li::vtk::PhongStatistics>())
 {
 }
 
 vtkCompositePhongMapper::~vtkCompositePhongMapper() = default;
 
+#if LOCALILLUMINATION_VTK_COMPOSITE_DELEGATORS
+vtkCompositePolyDataMapperDelegator* vtkCompositePhongMapper::CreateADelegator()
+{
+  PhongDelegator* delegator = PhongDelegator::New();
+  delegator->SetOwner(this, this->Statistics);
+  return delegator;
+}
+#else
 vtkCompositeMapperHelper2* vtkCompositePhongMapper::CreateHelper()
 {
-  vtkCompositePhongMapperHelper* helper = vtkCompositePhongMapperHelper::New();
-  helper->Share(this->Settings, this->Statistics);
+  PhongHelper* helper = PhongHelper::New();
+  helper->SetOwner(this, this->Statistics);
   return helper;
+}
+#endif
+
+vtkPhongSettings* vtkCompositePhongMapper::GetSettings()
+{
+  return this->Settings;
+}
+
+void vtkCompositePhongMapper::SetSettings(vtkPhongSettings* settings)
+{
+  if (settings == this->Settings)
+  {
+    return;
+  }
+  this->Settings = settings ? settings : vtkSmartPointer<vtkPhongSettings>::New().Get();
+  this->Modified();
+}
+
+void vtkCompositePhongMapper::ShallowCopy(vtkAbstractMapper* mapper)
+{
+  if (auto* other = vtkCompositePhongMapper::SafeDownCast(mapper))
+  {
+    this->Settings->DeepCopy(other->GetSettings());
+  }
+  this->Superclass::ShallowCopy(mapper);
 }
 
 void vtkCompositePhongMapper::Render(vtkRenderer* ren, vtkActor* act)
@@ -180,10 +225,42 @@ void vtkCompositePhongMapper::Render(vtkRenderer* ren, vtkActor* act)
   this->Superclass::Render(ren, act);
 }
 
-LI_DEFINE_PHONG_MAPPER_SETTINGS(vtkCompositePhongMapper, Settings, Statistics)
+int vtkCompositePhongMapper::GetLightLimit() const
+{
+  return this->Statistics->LightLimit;
+}
+
+void vtkCompositePhongMapper::GetEnvironmentTextureSize(int size[2]) const
+{
+  size[0] = this->Statistics->EnvironmentTextureSize[0];
+  size[1] = this->Statistics->EnvironmentTextureSize[1];
+}
+
+int vtkCompositePhongMapper::GetShaderRebuildCount() const
+{
+  return this->Statistics->RebuildCount;
+}
+
+std::string vtkCompositePhongMapper::GetLastFragmentShaderSource() const
+{
+  return this->Statistics->LastFragmentSource;
+}
+
+std::string vtkCompositePhongMapper::GetLastVertexShaderSource() const
+{
+  return this->Statistics->LastVertexSource;
+}
+
+std::string vtkCompositePhongMapper::GetShaderSignature() const
+{
+  return this->Statistics->LastSignature;
+}
 
 void vtkCompositePhongMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  li::vtk::PrintPhongSettings(os, indent, *this->Settings, *this->Statistics);
+  os << indent << "Settings:\n";
+  this->Settings->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "ShaderRebuildCount: " << this->Statistics->RebuildCount << "\n"
+     << indent << "ShaderSignature: " << this->Statistics->LastSignature << "\n";
 }

@@ -1,38 +1,85 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhongMapper.h"
 
-#include "PhongMapperSettings.h"
-#include "PhongShaderGenerator.h"
+#include "PhongMapperCore.h"
+#include "PhongOverrides.h"
+#include "vtkPhongSettings.h"
 
-#include "vtkActor.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLHelper.h"
 #include "vtkOpenGLVertexBufferObject.h"
-#include "vtkOpenGLVertexBufferObjectGroup.h"
-#include "vtkPointData.h"
-#include "vtkPolyData.h"
-#include "vtkShaderProgram.h"
-#include "vtkShaderProperty.h"
-
-#include <algorithm>
 
 vtkStandardNewMacro(vtkPhongMapper);
 
 vtkPhongMapper::vtkPhongMapper()
-  : Core(new li::vtk::PhongMapperCore)
+  : Settings(vtkSmartPointer<vtkPhongSettings>::New())
+  , Statistics(new li::vtk::PhongStatistics)
+  , Core(new li::vtk::PhongMapperCore(*this->Statistics))
 {
 }
 
 vtkPhongMapper::~vtkPhongMapper() = default;
 
-LI_DEFINE_PHONG_MAPPER_SETTINGS(vtkPhongMapper, Core->Settings, Core->Statistics)
+vtkPhongSettings* vtkPhongMapper::GetSettings()
+{
+  return this->Settings;
+}
+
+void vtkPhongMapper::SetSettings(vtkPhongSettings* settings)
+{
+  if (settings == this->Settings)
+  {
+    return;
+  }
+  this->Settings = settings ? settings : vtkSmartPointer<vtkPhongSettings>::New().Get();
+  this->Modified();
+}
+
+void vtkPhongMapper::ShallowCopy(vtkAbstractMapper* mapper)
+{
+  if (auto* other = vtkPhongMapper::SafeDownCast(mapper))
+  {
+    this->Settings->DeepCopy(other->GetSettings());
+  }
+  this->Superclass::ShallowCopy(mapper);
+}
+
+int vtkPhongMapper::GetLightLimit() const
+{
+  return this->Statistics->LightLimit;
+}
+
+void vtkPhongMapper::GetEnvironmentTextureSize(int size[2]) const
+{
+  size[0] = this->Statistics->EnvironmentTextureSize[0];
+  size[1] = this->Statistics->EnvironmentTextureSize[1];
+}
+
+int vtkPhongMapper::GetShaderRebuildCount() const
+{
+  return this->Statistics->RebuildCount;
+}
+
+std::string vtkPhongMapper::GetLastFragmentShaderSource() const
+{
+  return this->Statistics->LastFragmentSource;
+}
+
+std::string vtkPhongMapper::GetLastVertexShaderSource() const
+{
+  return this->Statistics->LastVertexSource;
+}
+
+std::string vtkPhongMapper::GetShaderSignature() const
+{
+  return this->Statistics->LastSignature;
+}
 
 // --- overrides --------------------------------------------------------------
 
 void vtkPhongMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
   const li::vtk::RenderInputCheck check = li::vtk::CheckRenderInputs(this->GetInput());
-  if (this->Core->Statistics->NewInputError(check.Problem))
+  if (this->Statistics->NewInputError(check.Problem))
   {
     vtkErrorMacro(<< check.Problem);
   }
@@ -52,33 +99,16 @@ bool vtkPhongMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
   vtkRenderer* ren,
   vtkActor* actor)
 {
-  // First: the superclass updates the primitive's light complexity.
-  const bool vtkRebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
-
-  li::vtk::PhongPrimitiveState state;
-  const bool tubesOrSpheres = this->DrawingTubesOrSpheres(cellBO, actor);
-  state.Lit = li::vtk::IsLitByVtk(actor,
-    cellBO.PrimitiveType == PrimitiveTris || cellBO.PrimitiveType == PrimitiveTriStrips,
-    this->CurrentInput->GetPointData()->GetNormals() != nullptr,
-    tubesOrSpheres);
-  state.HaveNormals = this->PrimitiveInfo[&cellBO].LastLightComplexity > 0;
-  state.PerVertexPossible = this->VBOs->GetNumberOfComponents("normalMC") == 3 && !tubesOrSpheres &&
-    !this->DrawingEdges(ren, actor) && !this->HaveWideLines(ren, actor) &&
-    !actor->GetShaderProperty()->HasGeometryShaderCode();
-  state.VtkColors = this->VBOs->GetNumberOfComponents("scalarColor") != 0 ||
+  const bool vtkColors = this->VBOs->GetNumberOfComponents("scalarColor") != 0 ||
     (this->InterpolateScalarsBeforeMapping && this->ColorCoordinates) || this->HaveCellScalars;
-
-  std::string error, warning;
-  const bool phongRebuild = this->Core->NeedRebuild(&cellBO, ren, actor, state, error, warning);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< warning);
-  }
-  return vtkRebuild || phongRebuild;
+  return li::vtk::PhongOverrides::GetNeedToRebuildShaders(this,
+    *this->Core,
+    this->Settings,
+    vtkColors,
+    cellBO,
+    ren,
+    actor,
+    [&] { return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor); });
 }
 
 void vtkPhongMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
@@ -98,31 +128,33 @@ void vtkPhongMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> s
   vtkActor* actor)
 {
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
-  this->Core->ShadersBuilt(this->LastBoundBO, shaders);
+  li::vtk::PhongOverrides::ShadersBuilt(this, *this->Core, shaders);
 }
 
 void vtkPhongMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders,
   vtkRenderer* ren,
   vtkActor* actor)
 {
-  if (!this->Core->ReplaceShaderLight(this->LastBoundBO, shaders))
-  {
-    this->Superclass::ReplaceShaderLight(shaders, ren, actor);
-  }
+  li::vtk::PhongOverrides::ReplaceShaderLight(this,
+    *this->Core,
+    shaders,
+    [&] { this->Superclass::ReplaceShaderLight(shaders, ren, actor); });
 }
 
 void vtkPhongMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO,
   vtkRenderer* ren,
   vtkActor* actor)
 {
-  if (!this->Core->SetUniforms(&cellBO, cellBO.Program))
-  {
-    this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
-  }
+  li::vtk::PhongOverrides::SetLightingShaderParameters(*this->Core,
+    cellBO,
+    [&] { this->Superclass::SetLightingShaderParameters(cellBO, ren, actor); });
 }
 
 void vtkPhongMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  li::vtk::PrintPhongSettings(os, indent, *this->Core->Settings, *this->Core->Statistics);
+  os << indent << "Settings:\n";
+  this->Settings->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "ShaderRebuildCount: " << this->Statistics->RebuildCount << "\n"
+     << indent << "ShaderSignature: " << this->Statistics->LastSignature << "\n";
 }

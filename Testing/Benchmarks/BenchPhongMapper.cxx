@@ -39,6 +39,7 @@
 #include "vtkTextureObject.h"
 #include "vtkNew.h"
 #include "vtkPhongMapper.h"
+#include "vtkPhongSettings.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -130,7 +131,7 @@ struct Rig
     else
     {
       auto phong = vtkSmartPointer<vtkPhongMapper>::New();
-      phong->SetSpecialization(kind != Mapper::PhongAllFeatures);
+      phong->GetSettings()->SetSpecialization(kind != Mapper::PhongAllFeatures);
       this->mapper = phong;
     }
     if (kind == Mapper::Unlit)
@@ -368,9 +369,9 @@ void EnvironmentSection(vtkPolyData* mesh,
     for (Rig* rig : { &off, &on })
     {
       auto* phong = vtkPhongMapper::SafeDownCast(rig->mapper);
-      phong->SetEnvironmentTexture(texture);
+      phong->GetSettings()->SetEnvironmentTexture(texture);
       const double kr = rig == &on ? 0.35 : 0.0;
-      phong->SetReflectivity(kr, kr, kr);
+      phong->GetSettings()->SetReflectivity(kr, kr, kr);
       rig->Frame(); // builds the shader, uploads the environment
     }
     const auto termRounds = AlternatingRounds(plain, on, rounds, roundFrames);

@@ -53,7 +53,7 @@ writer.Write()
 
 surface = ExtractSurface(Input=RedistributeDataSet(Input=XMLPolyDataReader(FileName=[path])))
 surface.UpdatePipeline()
-normals = SurfaceNormals(Input=surface, Splitting=0)
+normals = WeightedSurfaceNormals(Input=surface, Splitting=0)
 
 
 def information(name):

@@ -7,6 +7,7 @@
 #include <vtkNew.h>
 #include <vtkOpenImageIOReader.h>
 #include <vtkPhongMapper.h>
+#include <vtkPhongSettings.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -26,7 +27,7 @@ int main()
   normals->SetImplicitFunction(sphere);
   vtkNew<vtkPhongMapper> mapper;
   mapper->SetInputConnection(normals->GetOutputPort());
-  mapper->SetShininess(500); // beyond vtkProperty's 128
+  mapper->GetSettings()->SetShininess(500); // beyond vtkProperty's 128
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
 

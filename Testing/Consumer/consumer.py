@@ -20,7 +20,7 @@ plugin = sys.argv[1] if len(sys.argv) > 1 else None
 if plugin:
     from paraview import simple
     simple.LoadPlugin(plugin, remote=False)
-    proxy = simple.SurfaceNormals(Input=simple.Sphere())
+    proxy = simple.WeightedSurfaceNormals(Input=simple.Sphere())
     obj = proxy.GetClientSideObject()
 
 import numpy  # noqa: E402
@@ -49,8 +49,8 @@ error = numpy.abs(n - p / numpy.linalg.norm(p, axis=1)[:, None]).max()
 print("sphere normals against p/|p|: max %.2g" % error)
 check(error < 1e-5, "sphere normals = p/|p| (max %.2g)" % error)
 mapper = vtkPhongMapper()
-mapper.SetShininess(500.0)
-check(mapper.GetShininess() == 500.0, "vtkPhongMapper.SetShininess(500) reads back")
+mapper.GetSettings().SetShininess(500.0)
+check(mapper.GetSettings().GetShininess() == 500.0, "vtkPhongMapper.SetShininess(500) reads back")
 
 if plugin:
     check(type(obj) is vtkSurfaceNormals, "the Surface Normals proxy's object is %s (got %s)"

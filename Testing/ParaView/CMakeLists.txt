@@ -14,6 +14,9 @@ function(li_add_pvbatch_test name script)
 endfunction()
 
 li_add_pvbatch_test(ImplicitNormals TestImplicitNormals.py)
+# The plugin replaces no proxy ParaView ships; ParaView's own normals filter
+# works with it loaded.
+li_add_pvbatch_test(StockProxiesUntouched TestStockProxiesUntouched.py)
 
 # The same scripts run in pvpython (the client-side Python shell).
 find_program(LOCALILLUMINATION_PVPYTHON NAMES pvpython REQUIRED)

@@ -9,6 +9,7 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPhongMapper.h>
+#include <vtkPhongSettings.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -34,8 +35,8 @@ int main(int argc, char* argv[])
   normals->SetSplitting(false);
   vtkNew<vtkPhongMapper> mapper;
   mapper->SetInputConnection(normals->GetOutputPort());
-  mapper->SetShininess(60.0);
-  mapper->SetSpecularModelToPhong();
+  mapper->GetSettings()->SetShininess(60.0);
+  mapper->GetSettings()->SetSpecularModelToPhong();
 
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);

@@ -24,11 +24,11 @@ try:  # the GUI runs the script without __file__
     from paraview.simple import *  # noqa: E402,F401,F403
 
     LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
-    check("SurfaceNormals" in globals(), "the plugin's Surface Normals filter is defined after LoadPlugin")
+    check("WeightedSurfaceNormals" in globals(), "the plugin's Weighted Surface Normals filter is defined after LoadPlugin")
     os.makedirs(li_testing.OUTPUT_DIR, exist_ok=True)
 
     sphere = Sphere(ThetaResolution=96, PhiResolution=48)
-    normals = SurfaceNormals(Input=sphere)
+    normals = WeightedSurfaceNormals(Input=sphere)
     normals.Splitting = 0
     normals.UpdatePipeline()
     check(normals.GetDataInformation().GetNumberOfPoints() == 96 * 46 + 2,

@@ -28,7 +28,7 @@ ORANGE = [1.0, 0.6, 0.2]
 MAX_DIFFERENCE = 1  # in 1/255
 
 sphere = Sphere(ThetaResolution=128, PhiResolution=64)
-normals = SurfaceNormals(Input=sphere)
+normals = WeightedSurfaceNormals(Input=sphere)
 normals.Splitting = 0
 view = CreateRenderView()
 view.ViewSize = li_testing.SCREENSHOT_SIZE

@@ -33,7 +33,7 @@ writer.SetInputData(source.GetOutput())
 writer.Write()
 reader = XMLPolyDataReader(FileName=[mesh])
 surface = ExtractSurface(Input=GhostCellsGenerator(Input=RedistributeDataSet(Input=reader)))
-normals = SurfaceNormals(Input=surface, Splitting=0)
+normals = WeightedSurfaceNormals(Input=surface, Splitting=0)
 normals.UpdatePipeline()
 
 view = CreateRenderView()

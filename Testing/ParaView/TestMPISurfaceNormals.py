@@ -122,8 +122,8 @@ def fetch_array(proxy, array):
 
 view, distant, spot = li_testing.two_light_view()
 reader = XMLPolyDataReader(FileName=[write_single_piece(sphere.GetOutput(), "sphere96x96")])
-serialNormals = SurfaceNormals(Input=reader, Splitting=0)
-distributedNormals = SurfaceNormals(
+serialNormals = WeightedSurfaceNormals(Input=reader, Splitting=0)
+distributedNormals = WeightedSurfaceNormals(
     Input=ExtractSurface(Input=GhostCellsGenerator(Input=RedistributeDataSet(Input=reader))), Splitting=0)
 for label, make, arrays in (
         ("Reflection Vectors", lambda i: ReflectionVectors(Input=i, Lights=[distant, spot], EyePosition=[0, 0, 5]),

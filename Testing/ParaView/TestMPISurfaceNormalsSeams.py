@@ -180,12 +180,12 @@ cases.append(("flipped-sphere", flipped, dict(Splitting=0, Consistency=1)))
 
 for name, mesh, options in cases:
     reader = XMLPolyDataReader(FileName=[write_single_piece(mesh, name)])
-    serial_filter = SurfaceNormals(Input=reader, **options)
+    serial_filter = WeightedSurfaceNormals(Input=reader, **options)
     serial = fetch(serial_filter)
     check(len(serial[0]) >= mesh.GetNumberOfPoints(), "%s: the serial output has the mesh's %d points (or more, "
           "split)" % (name, mesh.GetNumberOfPoints()))
     redistributed = RedistributeDataSet(Input=reader, GenerateGlobalCellIds=1)
-    seams = SurfaceNormals(Input=ExtractSurface(Input=redistributed), **options)
+    seams = WeightedSurfaceNormals(Input=ExtractSurface(Input=redistributed), **options)
     distributed = fetch(seams)
     worst, back, off, unmatched = compare(serial, distributed)
     sent = filter_info(seams, "LastExchangeBytes")
@@ -206,7 +206,7 @@ for name, mesh, options in cases:
           "%s: the exchange is a small fraction of the mesh (%d of %d bytes)" % (name, sent, mesh_bytes(mesh)))
     if name == "sphere96x96":
         # Matched by global point ids (Generate Global Ids gives coincident points one id).
-        with_ids = SurfaceNormals(Input=GenerateGlobalIds(Input=ExtractSurface(Input=redistributed)), **options)
+        with_ids = WeightedSurfaceNormals(Input=GenerateGlobalIds(Input=ExtractSurface(Input=redistributed)), **options)
         worst, back, off, unmatched = compare(serial, fetch(with_ids))
         print("np %d %s with global point ids: max %.3g degrees from serial, %d unmatched, rank 0 exchanged %d "
               "bytes (%d seam points)" % (RANKS, name, worst, unmatched, filter_info(with_ids, "LastExchangeBytes"),
@@ -217,7 +217,7 @@ for name, mesh, options in cases:
               % name)
         # With a Ghost Cells Generator: the ghost cells are used, nothing is exchanged.
         before = filter_info(seams, "NumberOfExchanges")
-        ghosted = SurfaceNormals(Input=ExtractSurface(Input=GhostCellsGenerator(Input=redistributed)), **options)
+        ghosted = WeightedSurfaceNormals(Input=ExtractSurface(Input=GhostCellsGenerator(Input=redistributed)), **options)
         worst, back, off, unmatched = compare(serial, fetch(ghosted))
         print("np %d %s with Ghost Cells Generator: max %.3g degrees from serial, rank 0 exchanged %d bytes in %d "
               "exchanges" % (RANKS, name, worst, filter_info(ghosted, "LastExchangeBytes"),
@@ -265,10 +265,10 @@ contour.SetInputConnection(image.GetOutputPort())
 contour.SetValue(0, CONTOUR)
 contour.ComputeScalarsOff()
 contour.Update()
-serial_contour = SurfaceNormals(Input=XMLPolyDataReader(FileName=[write_single_piece(contour.GetOutput(), "contour")]),
+serial_contour = WeightedSurfaceNormals(Input=XMLPolyDataReader(FileName=[write_single_piece(contour.GetOutput(), "contour")]),
                                 Splitting=0)
 wavelet = Wavelet(WholeExtent=[-20, 20, -20, 20, -20, 20])
-distributed_contour = SurfaceNormals(Input=Contour(Input=wavelet, ContourBy=["POINTS", "RTData"],
+distributed_contour = WeightedSurfaceNormals(Input=Contour(Input=wavelet, ContourBy=["POINTS", "RTData"],
                                                    Isosurfaces=[CONTOUR], ComputeScalars=0), Splitting=0)
 worst, back, off, unmatched = compare(fetch(serial_contour), fetch(distributed_contour))
 print("np %d Wavelet -> Contour: max %.3g degrees from serial (serial to distributed %.3g), %d unmatched, "
@@ -369,7 +369,7 @@ if piece.GetPoints() is not None:
         points.SetPoint(i, [c * (1.0 + 1e-6 * (rank + 1)) for c in x])
     piece.SetPoints(points)
 """
-unmatched_normals = SurfaceNormals(Input=moved, Splitting=0)
+unmatched_normals = WeightedSurfaceNormals(Input=moved, Splitting=0)
 unmatched_normals.GetClientSideObject().AddObserver("WarningEvent", on_warning)
 seams.GetClientSideObject().AddObserver("WarningEvent", on_warning)
 seams.FeatureAngle = 31.0  # re-executes (Splitting is off: the same normals)
@@ -381,7 +381,7 @@ print("np %d pieces moved apart: rank 0 matched %d seam points, %d warning(s): %
 matching = [w for w in warnings if "match no other process" in w and "Ghost Cells Generator" in w]
 check(len(matching) == 1 and len(warnings) == 1, "one warning that the seams cannot be matched, saying what to "
       "add (got %s)" % warnings)
-sources = SurfaceNormals(Input=Sphere(ThetaResolution=64, PhiResolution=32), Splitting=0)
+sources = WeightedSurfaceNormals(Input=Sphere(ThetaResolution=64, PhiResolution=32), Splitting=0)
 sources.UpdatePipeline()
 print("np %d Sphere source pieces: rank 0 matched %d seam points" % (RANKS, filter_info(sources, "LastSeamPoints")))
 

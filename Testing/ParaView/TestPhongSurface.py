@@ -16,7 +16,7 @@ out_dir = li_testing.OUTPUT_DIR
 os.makedirs(out_dir, exist_ok=True)
 
 sphere = Sphere(ThetaResolution=128, PhiResolution=64)
-normals = SurfaceNormals(Input=sphere)
+normals = WeightedSurfaceNormals(Input=sphere)
 normals.Splitting = 0
 normals.UpdatePipeline()
 view = CreateRenderView()

@@ -27,7 +27,7 @@ def degrees(a, b):
 
 # --- Surface Normals on a sphere: Max weighting against (p - c)/|p - c| ----
 sphere = Sphere(Radius=2.0, Center=[0.5, 0.0, -1.0], ThetaResolution=96, PhiResolution=49)
-normals = SurfaceNormals(Input=sphere)
+normals = WeightedSurfaceNormals(Input=sphere)
 normals.Splitting = 0
 normals.UpdatePipeline()
 data = fetch(normals)
@@ -48,7 +48,7 @@ normals.WeightingMode = "Max"
 
 # --- Reflection Vectors on the plane z = 0, light at 45 degrees -------------
 plane = Plane(XResolution=4, YResolution=4)
-flat = SurfaceNormals(Input=plane)
+flat = WeightedSurfaceNormals(Input=plane)
 flat.UpdatePipeline()
 view = CreateRenderView()
 light = AddLight(view=view)

@@ -30,7 +30,7 @@ simple.LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False)
 # before the first proxy's object reaches Python)
 sphere_proxy = simple.Sphere()
 proxies = {
-    "vtkSurfaceNormals": simple.SurfaceNormals(Input=sphere_proxy),
+    "vtkSurfaceNormals": simple.WeightedSurfaceNormals(Input=sphere_proxy),
     "vtkImplicitNormals": simple.ImplicitNormals(Input=sphere_proxy),
     "vtkPhongLobeSource": simple.PhongLobe(),
 }
@@ -40,8 +40,8 @@ objects = {name: proxy.GetClientSideObject() for name, proxy in proxies.items()}
 
 import localillumination  # noqa: E402
 from localillumination import (vtkCompositePhongMapper, vtkImplicitNormals, vtkLightingAlgorithm,  # noqa: E402
-                               vtkPhongLobeSource, vtkPhongMapper, vtkPhongShading, vtkReflectionVectors,
-                               vtkSurfaceNormals)
+                               vtkPhongLobeSource, vtkPhongMapper, vtkPhongSettings, vtkPhongShading,
+                               vtkReflectionVectors, vtkSurfaceNormals)
 from localillumination.modules.LocalIlluminationFilters import vtkSurfaceNormals as module_class  # noqa: E402
 
 check("PYTHONPATH" not in os.environ or "localillumination" not in os.environ["PYTHONPATH"],
@@ -75,9 +75,10 @@ LIGHTING = {"Lights": None, "Renderer": None, "Camera": None, "EyePosition": (0.
             "EyeFocalPoint": (0.0, 0.0, 0.0), "EyeViewUp": (0.0, 1.0, 0.0), "ReportInvalid": False,
             "ReuseOutputArrays": True, "EnvironmentTexture": None, "EnvironmentUp": (0.0, 1.0, 0.0),
             "EnvironmentRight": (1.0, 0.0, 0.0), "MaximumEnvironmentSize": 0}
-MAPPER = {"Shininess": -1.0, "SpecularModel": 0, "Interpolation": 0, "Clamp": True, "UseGlobalAmbient": False,
-          "GlobalAmbient": (0.0, 0.0, 0.0), "Specialization": True, "MaximumNumberOfLights": 64,
-          "Reflectivity": (0.0, 0.0, 0.0), "EnvironmentTexture": None, "MaximumEnvironmentSize": 0}
+SETTINGS = {"Shininess": -1.0, "SpecularModel": 0, "Interpolation": 0, "Clamp": vtkPhongSettings.CLAMP_AUTOMATIC,
+            "UseGlobalAmbient": False, "GlobalAmbient": (0.0, 0.0, 0.0), "Specialization": True,
+            "MaximumNumberOfLights": 64, "Reflectivity": (0.0, 0.0, 0.0), "EnvironmentTexture": None,
+            "MaximumEnvironmentSize": 0}
 # The documented properties and their documented defaults ("object": a default
 # object is created by the filter).
 DOCUMENTED = {
@@ -96,14 +97,17 @@ DOCUMENTED = {
     vtkPhongLobeSource: {"LightDirection": (1.0, 0.0, 1.0), "Normal": (0.0, 0.0, 1.0), "Shininess": 10.0,
                          "Origin": (0.0, 0.0, 0.0), "Scale": 1.0, "ThetaResolution": 64, "PhiResolution": 64,
                          "ClipBelowSurface": True},
-    vtkPhongMapper: MAPPER,
-    vtkCompositePhongMapper: MAPPER,
+    vtkPhongSettings: SETTINGS,
+    vtkPhongMapper: {"Settings": "object"},
+    vtkCompositePhongMapper: {"Settings": "object"},
 }
 # Clamped setters that are not vtkSetClampMacro (no GetXMinValue): their documented ranges.
-RANGES = {"MaximumNumberOfLights": (1, 64)}
+RANGES = {}
 OBJECT_VALUES = {"Lights": vtkLightCollection, "Renderer": vtkRenderer, "Camera": vtkCamera,
                  "Property": vtkProperty, "ImplicitFunction": vtkSphere, "EnvironmentTexture": vtkTexture,
-                 "Controller": vtkDummyController}
+                 "Controller": vtkDummyController, "Settings": vtkPhongSettings}
+# Object properties that Set(None) gives a new default object (a mapper's settings).
+NONE_GIVES_DEFAULT = {"Settings": vtkPhongSettings}
 
 
 def own_pairs(cls):
@@ -182,7 +186,12 @@ def check_pairs(cls):
             set_(obj, name, value)
             check(get(obj, name) is value, "%s.Set%s(object) reads back the object" % (cls.__name__, name))
             set_(obj, name, None)
-            check(get(obj, name) is None, "%s.Set%s(None) reads back None" % (cls.__name__, name))
+            if name in NONE_GIVES_DEFAULT:
+                fresh = get(obj, name)
+                check(isinstance(fresh, NONE_GIVES_DEFAULT[name]) and fresh is not value,
+                      "%s.Set%s(None) gives a new default object (got %r)" % (cls.__name__, name, fresh))
+            else:
+                check(get(obj, name) is None, "%s.Set%s(None) reads back None" % (cls.__name__, name))
             continue
         value = other_value(obj, name, current)
         set_(obj, name, value)
@@ -208,6 +217,29 @@ def check_pairs(cls):
 
 for cls in DOCUMENTED:
     check_pairs(cls)
+
+# One settings object, shared: two mappers given one read the same values.
+shared = vtkPhongSettings()
+polydata_mapper, composite_mapper = vtkPhongMapper(), vtkCompositePhongMapper()
+polydata_mapper.SetSettings(shared)
+composite_mapper.SetSettings(shared)
+shared.SetShininess(500.0)
+check(polydata_mapper.GetSettings().GetShininess() == 500.0 and composite_mapper.GetSettings() is shared,
+      "mappers given one vtkPhongSettings share it")
+# The Phong Surface's properties set the representation's one settings object.
+display = simple.Show(proxies["vtkSurfaceNormals"])
+display.Representation = "Phong Surface"
+display.PhongShininess = 250.0
+display.ClampColor = "On"
+display.UpdateVTKObjects()
+representation = display.GetClientSideObject().GetActiveRepresentation()
+settings = representation.GetPhongSettings()
+check(isinstance(settings, vtkPhongSettings) and settings.GetShininess() == 250.0 and
+      settings.GetClamp() == vtkPhongSettings.CLAMP_ON,
+      "Phong Shininess 250 and Clamp Color On reach the representation's vtkPhongSettings (%s, %s)"
+      % (settings.GetShininess(), settings.GetClamp()))
+simple.Delete(display)
+del display
 
 # vtkPhongShading's material setters forward to its vtkProperty.
 shading = vtkPhongShading()

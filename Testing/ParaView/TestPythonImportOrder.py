@@ -23,7 +23,7 @@ shutil.copyfile(plugin, copy)
 simple.LoadPlugin(copy, remote=False)
 check("localillumination" not in sys.modules, "the plugin's copy did not import the package")
 
-obj = simple.SurfaceNormals(Input=simple.Sphere()).GetClientSideObject()
+obj = simple.WeightedSurfaceNormals(Input=simple.Sphere()).GetClientSideObject()
 print("client-side object before the import:", type(obj).__name__)
 check(type(obj).__name__ == "vtkPassInputTypeAlgorithm" and not hasattr(obj, "GetFeatureAngle"),
       "without the import the object is its nearest wrapped base class (got %s)" % type(obj).__name__)

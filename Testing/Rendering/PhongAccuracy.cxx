@@ -12,6 +12,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPhongMapper.h"
+#include "vtkPhongSettings.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -310,11 +311,11 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
   else
   {
     phong->SetInputData(sphere);
-    phong->SetShininess(s.shininess);
-    phong->SetSpecularModel(s.blinn ? vtkPhongMapper::BLINN_PHONG : vtkPhongMapper::PHONG);
-    phong->SetInterpolation(
-      s.perVertex ? vtkPhongMapper::PER_VERTEX : vtkPhongMapper::PER_FRAGMENT);
-    phong->SetSpecialization(s.specialize);
+    phong->GetSettings()->SetShininess(s.shininess);
+    phong->GetSettings()->SetSpecularModel(s.blinn ? vtkPhongSettings::BLINN_PHONG : vtkPhongSettings::PHONG);
+    phong->GetSettings()->SetInterpolation(
+      s.perVertex ? vtkPhongSettings::PER_VERTEX : vtkPhongSettings::PER_FRAGMENT);
+    phong->GetSettings()->SetSpecialization(s.specialize);
     actor->SetMapper(phong);
   }
   vtkProperty* property = actor->GetProperty();

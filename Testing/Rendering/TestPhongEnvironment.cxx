@@ -31,6 +31,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPhongMapper.h"
+#include "vtkPhongSettings.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -282,14 +283,14 @@ struct EnvRig
   template<typename Mapper>
   void Configure(Mapper* mapper, const EnvScene& s)
   {
-    mapper->SetReflectivity(s.kr.x, s.kr.y, s.kr.z);
-    mapper->SetInterpolation(s.perVertex ? Mapper::PER_VERTEX : Mapper::PER_FRAGMENT);
-    mapper->SetMaximumEnvironmentSize(s.maximumSize);
-    mapper->SetSpecularModel(s.blinn ? Mapper::BLINN_PHONG : Mapper::PHONG);
-    mapper->SetSpecialization(s.specialize);
+    mapper->GetSettings()->SetReflectivity(s.kr.x, s.kr.y, s.kr.z);
+    mapper->GetSettings()->SetInterpolation(s.perVertex ? vtkPhongSettings::PER_VERTEX : vtkPhongSettings::PER_FRAGMENT);
+    mapper->GetSettings()->SetMaximumEnvironmentSize(s.maximumSize);
+    mapper->GetSettings()->SetSpecularModel(s.blinn ? vtkPhongSettings::BLINN_PHONG : vtkPhongSettings::PHONG);
+    mapper->GetSettings()->SetSpecialization(s.specialize);
     if (s.onMapper)
     {
-      mapper->SetEnvironmentTexture(s.texture);
+      mapper->GetSettings()->SetEnvironmentTexture(s.texture);
     }
     this->actor->SetMapper(mapper);
   }
@@ -858,7 +859,7 @@ TEST(PhongEnvironment, MirrorPlaneShowsWhatTheSkyboxShowsBehindTheCamera)
     plane->SetPoint2(-3, 3, 0);
     vtkNew<vtkPhongMapper> mirror;
     mirror->SetInputConnection(plane->GetOutputPort());
-    mirror->SetReflectivity(1, 1, 1);
+    mirror->GetSettings()->SetReflectivity(1, 1, 1);
     vtkNew<vtkActor> actor;
     actor->SetMapper(mirror);
     actor->GetProperty()->SetAmbient(0);
@@ -978,7 +979,7 @@ TEST(PhongEnvironmentSpecialization, ValueChangesRebuildNothing)
   const unsigned long mtime = rig.phong->GetMTime();
 
   s.kr = glm::dvec3(0.5, 0.2, 0.9);
-  rig.phong->SetReflectivity(s.kr.x, s.kr.y, s.kr.z);
+  rig.phong->GetSettings()->SetReflectivity(s.kr.x, s.kr.y, s.kr.z);
   EXPECT_EQ(rig.phong->GetMTime(), mtime) << "SetReflectivity is a value setter";
   ExpectWithinTarget(MeasureFragment(rig, s, rig.Render()), "kr changed");
 

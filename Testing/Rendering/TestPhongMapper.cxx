@@ -20,6 +20,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPhongMapper.h"
+#include "vtkPhongSettings.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -120,8 +121,8 @@ struct Scene
   double ambient = 0.1, diffuse = 0.7, specular = 0.4, specularPower = 30;
   double globalAmbient[3] = { 0.0, 0.0, 0.0 };
   double shininess = -1; ///< mapper override
-  int specularModel = vtkPhongMapper::PHONG;
-  int interpolation = vtkPhongMapper::PER_FRAGMENT;
+  int specularModel = vtkPhongSettings::PHONG;
+  int interpolation = vtkPhongSettings::PER_FRAGMENT;
   bool clamp = true;
   bool composite = false;
   bool stock = false; ///< VTK's own mapper
@@ -175,10 +176,10 @@ struct Rig
       blocks->SetBlock(1, move->GetOutput());
       this->compositePhong = vtkSmartPointer<vtkCompositePhongMapper>::New();
       this->compositePhong->SetInputDataObject(blocks);
-      this->compositePhong->SetShininess(s.shininess);
-      this->compositePhong->SetSpecularModel(s.specularModel);
-      this->compositePhong->SetInterpolation(s.interpolation);
-      this->compositePhong->SetClamp(s.clamp);
+      this->compositePhong->GetSettings()->SetShininess(s.shininess);
+      this->compositePhong->GetSettings()->SetSpecularModel(s.specularModel);
+      this->compositePhong->GetSettings()->SetInterpolation(s.interpolation);
+      this->compositePhong->GetSettings()->SetClamp(s.clamp);
       this->actor->SetMapper(this->compositePhong);
     }
     else if (s.stock)
@@ -191,10 +192,10 @@ struct Rig
     {
       this->phong = vtkSmartPointer<vtkPhongMapper>::New();
       this->phong->SetInputData(sphere);
-      this->phong->SetShininess(s.shininess);
-      this->phong->SetSpecularModel(s.specularModel);
-      this->phong->SetInterpolation(s.interpolation);
-      this->phong->SetClamp(s.clamp);
+      this->phong->GetSettings()->SetShininess(s.shininess);
+      this->phong->GetSettings()->SetSpecularModel(s.specularModel);
+      this->phong->GetSettings()->SetInterpolation(s.interpolation);
+      this->phong->GetSettings()->SetClamp(s.clamp);
       this->actor->SetMapper(this->phong);
     }
     vtkProperty* p = this->actor->GetProperty();
@@ -391,10 +392,10 @@ TEST(PhongMapper, BlinnPhongDiffersFromPhong)
 {
   Scene s = DistantScene();
   s.specular = 0.8;
-  s.specularModel = vtkPhongMapper::BLINN_PHONG;
+  s.specularModel = vtkPhongSettings::BLINN_PHONG;
   ExpectBaseline(s, "BlinnPhong");
   Scene phong = s;
-  phong.specularModel = vtkPhongMapper::PHONG;
+  phong.specularModel = vtkPhongSettings::PHONG;
   const li::testing::ImageComparison c = li::testing::CompareImages(Render(s), Render(phong));
   EXPECT_FALSE(c.passed) << "Blinn-Phong and Phong must differ: " << c.message;
 }
@@ -405,10 +406,10 @@ TEST(PhongMapper, PerVertexShading)
   s.lights = { Distant(1, 1, 1), Point(-1.5, 1, 2, 0.5, 0.5, 1.0) };
   s.theta = 24;
   s.phi = 12;
-  s.interpolation = vtkPhongMapper::PER_VERTEX;
+  s.interpolation = vtkPhongSettings::PER_VERTEX;
   ExpectBaseline(s, "PerVertex");
   Scene perFragment = s;
-  perFragment.interpolation = vtkPhongMapper::PER_FRAGMENT;
+  perFragment.interpolation = vtkPhongSettings::PER_FRAGMENT;
   const li::testing::ImageComparison c = li::testing::CompareImages(Render(s), Render(perFragment));
   EXPECT_FALSE(c.passed) << "Gouraud and Phong shading must differ on a coarse sphere: "
                          << c.message;
@@ -460,7 +461,7 @@ TEST(PhongMapper, CompositeMatchesPlainMapper)
   for (bool perVertex : { false, true })
   {
     Scene s = MixedScene();
-    s.interpolation = perVertex ? vtkPhongMapper::PER_VERTEX : vtkPhongMapper::PER_FRAGMENT;
+    s.interpolation = perVertex ? vtkPhongSettings::PER_VERTEX : vtkPhongSettings::PER_FRAGMENT;
     Rig plain(s);
     const OIIO::ImageBuf a = plain.Render();
     vtkNew<vtkMultiBlockDataSet> blocks;
@@ -468,7 +469,7 @@ TEST(PhongMapper, CompositeMatchesPlainMapper)
     blocks->SetBlock(0, plain.phong->GetInput());
     vtkNew<vtkCompositePhongMapper> composite;
     composite->SetInputDataObject(blocks);
-    composite->SetInterpolation(s.interpolation);
+    composite->GetSettings()->SetInterpolation(s.interpolation);
     plain.actor->SetMapper(composite);
     const OIIO::ImageBuf b = plain.Render();
     const li::testing::ImageComparison c = li::testing::CompareImages(b, a);
@@ -830,7 +831,7 @@ TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
     s.lights = lights;
     std::vector<std::string> errors;
     Rig rig(s);
-    rig.phong->SetSpecialization(specialize);
+    rig.phong->GetSettings()->SetSpecialization(specialize);
     CollectMessages(rig.phong, errors);
     OIIO::ImageBuf image = rig.Render();
     image = rig.Render();
@@ -843,7 +844,7 @@ TEST(PhongMapperBadInput, ThousandLightsAreCappedWithOneError)
     Scene first = s;
     first.lights.assign(lights.begin(), lights.begin() + cap);
     Rig reference(first);
-    reference.phong->SetSpecialization(specialize);
+    reference.phong->GetSettings()->SetSpecialization(specialize);
     EXPECT_EQ(DifferentPixels(image, reference.Render()), 0)
       << "the image must be that of the first " << cap << " lights";
   }
@@ -860,8 +861,8 @@ TEST(PhongMapperBadInput, ALowerLightLimitIsHonoured)
   {
     SCOPED_TRACE(specialize ? "specialized" : "all features");
     Rig rig(s);
-    rig.phong->SetSpecialization(specialize);
-    rig.phong->SetMaximumNumberOfLights(3);
+    rig.phong->GetSettings()->SetSpecialization(specialize);
+    rig.phong->GetSettings()->SetMaximumNumberOfLights(3);
     std::vector<std::string> errors;
     CollectMessages(rig.phong, errors);
     const OIIO::ImageBuf image = rig.Render();
@@ -875,7 +876,7 @@ TEST(PhongMapperBadInput, ALowerLightLimitIsHonoured)
     Scene first = s;
     first.lights.resize(3);
     Rig reference(first);
-    reference.phong->SetSpecialization(specialize);
+    reference.phong->GetSettings()->SetSpecialization(specialize);
     EXPECT_EQ(DifferentPixels(image, reference.Render()), 0);
   }
 }
@@ -1012,7 +1013,7 @@ TEST(PhongMapperSpecialization, ClampOffHasNoSaturate)
   rig.Render();
   EXPECT_TRUE(Has(rig.Source(), "li_color = Saturate(li_color);")) << rig.Source();
   const int before = rig.Rebuilds();
-  rig.phong->ClampOff();
+  rig.phong->GetSettings()->ClampOff();
   rig.Render();
   EXPECT_FALSE(Has(rig.Source(), "Saturate")) << rig.Source();
   EXPECT_EQ(rig.Rebuilds() - before, 1);
@@ -1026,9 +1027,9 @@ TEST(PhongMapperSpecialization, ValueSettingsDoNotModifyTheMapper)
   const vtkMTimeType mtime = rig.phong->GetMTime();
   const int before = rig.Rebuilds();
   const OIIO::ImageBuf first = rig.Render();
-  rig.phong->SetShininess(3);
-  rig.phong->UseGlobalAmbientOn();
-  rig.phong->SetGlobalAmbient(0.3, 0.2, 0.1);
+  rig.phong->GetSettings()->SetShininess(3);
+  rig.phong->GetSettings()->UseGlobalAmbientOn();
+  rig.phong->GetSettings()->SetGlobalAmbient(0.3, 0.2, 0.1);
   const OIIO::ImageBuf second = rig.Render();
   EXPECT_EQ(rig.phong->GetMTime(), mtime);
   EXPECT_EQ(rig.Rebuilds() - before, 0);
@@ -1099,7 +1100,7 @@ TEST(PhongMapperSpecialization, OffGivesOneAllFeaturesShader)
   Scene s;
   s.lights = { Distant(1, 1, 1) };
   Rig rig(s);
-  rig.phong->SpecializationOff();
+  rig.phong->GetSettings()->SpecializationOff();
   const OIIO::ImageBuf general = rig.Render();
   EXPECT_TRUE(Has(rig.Source(), "AddAllLights")) << rig.Source();
   EXPECT_TRUE(Has(rig.Source(), "SpotFactor"));
@@ -1107,7 +1108,7 @@ TEST(PhongMapperSpecialization, OffGivesOneAllFeaturesShader)
     "all-features per-fragment distant=0 point=0 spot=0 "
     "attenuation specular=phong clamp");
   // Same picture as the specialized shader.
-  rig.phong->SpecializationOn();
+  rig.phong->GetSettings()->SpecializationOn();
   const OIIO::ImageBuf specialized = rig.Render();
   EXPECT_FALSE(Has(rig.Source(), "AddAllLights"));
   const li::testing::ImageComparison c = li::testing::CompareImages(general, specialized);

@@ -1,110 +1,81 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhongSurfaceRepresentation.h"
 
+#include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePhongMapper.h"
 #include "vtkObjectFactory.h"
+#include "vtkPhongSettings.h"
 
 vtkStandardNewMacro(vtkPhongSurfaceRepresentation);
 
 namespace
 {
-/// Applies `set` to both mappers of the representation.
-template<typename Setter>
-void ForBothMappers(vtkMapper* mapper, vtkMapper* lodMapper, Setter set)
+/**
+ * A Phong mapper in place of `mapper` (one of the superclass's composite
+ * mappers, which is deleted), keeping its block attributes: ParaView 5.11's
+ * vtkGeometryRepresentation gives them to its mappers in its constructor,
+ * and applies Block Colors, Opacities and visibility through them.
+ */
+vtkCompositePhongMapper* ReplaceMapper(vtkMapper* mapper)
 {
-  for (vtkMapper* m : { mapper, lodMapper })
+  auto* phong = vtkCompositePhongMapper::New();
+  if (auto* composite = vtkCompositePhongMapper::Superclass::SafeDownCast(mapper))
   {
-    if (auto* phong = vtkCompositePhongMapper::SafeDownCast(m))
-    {
-      set(phong);
-    }
+    phong->SetCompositeDataDisplayAttributes(composite->GetCompositeDataDisplayAttributes());
   }
+  if (!phong->GetCompositeDataDisplayAttributes())
+  {
+    vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+    phong->SetCompositeDataDisplayAttributes(attributes);
+  }
+  // As vtkGeometryRepresentation sets on its own mappers, for selection.
+  phong->SetProcessIdArrayName("vtkProcessId");
+  phong->SetCompositeIdArrayName("vtkCompositeIndex");
+  mapper->Delete();
+  return phong;
 }
 } // namespace
 
 vtkPhongSurfaceRepresentation::vtkPhongSurfaceRepresentation()
+  : PhongSettings(vtkSmartPointer<vtkPhongSettings>::New())
 {
   // Replace the superclass's mappers. ParaView hands its mappers composite
   // data, so these are composite mappers (a plain vtkOpenGLPolyDataMapper
   // renders black).
-  this->Mapper->Delete();
-  this->LODMapper->Delete();
-  auto* mapper = vtkCompositePhongMapper::New();
-  auto* lodMapper = vtkCompositePhongMapper::New();
-  for (vtkCompositePhongMapper* m : { mapper, lodMapper })
-  {
-    // As vtkGeometryRepresentation sets on its own mappers, for selection.
-    m->SetProcessIdArrayName("vtkProcessId");
-    m->SetCompositeIdArrayName("vtkCompositeIndex");
-  }
-  this->Mapper = mapper;
-  this->LODMapper = lodMapper;
+  this->Mapper = ReplaceMapper(this->Mapper);
+  this->LODMapper = ReplaceMapper(this->LODMapper);
+  this->BackfaceMapper = ReplaceMapper(this->BackfaceMapper);
+  this->LODBackfaceMapper = ReplaceMapper(this->LODBackfaceMapper);
+  this->SetPhongSettings(this->PhongSettings);
   this->SetArrayIdNames(nullptr, nullptr); // point and cell id arrays: the defaults
+  // Connects the new mappers to the actors (and, in ParaView 5.13, gives
+  // them fresh block attributes, as to its own).
   this->SetupDefaults();
 }
 
-void vtkPhongSurfaceRepresentation::SetPhongShininess(double shininess)
+vtkPhongSurfaceRepresentation::~vtkPhongSurfaceRepresentation() = default;
+
+void vtkPhongSurfaceRepresentation::SetPhongSettings(vtkPhongSettings* settings)
 {
-  ForBothMappers(
-    this->Mapper, this->LODMapper, [&](vtkCompositePhongMapper* m) { m->SetShininess(shininess); });
+  this->PhongSettings = settings ? settings : vtkSmartPointer<vtkPhongSettings>::New().Get();
+  for (vtkMapper* mapper : { this->Mapper, this->LODMapper, this->BackfaceMapper,
+         this->LODBackfaceMapper })
+  {
+    if (auto* phong = vtkCompositePhongMapper::SafeDownCast(mapper))
+    {
+      phong->SetSettings(this->PhongSettings);
+    }
+  }
   this->Modified();
 }
 
-void vtkPhongSurfaceRepresentation::SetSpecularModel(int model)
+vtkPhongSettings* vtkPhongSurfaceRepresentation::GetPhongSettings()
 {
-  ForBothMappers(
-    this->Mapper, this->LODMapper, [&](vtkCompositePhongMapper* m) { m->SetSpecularModel(model); });
-  this->Modified();
-}
-
-void vtkPhongSurfaceRepresentation::SetPhongInterpolation(int interpolation)
-{
-  ForBothMappers(this->Mapper,
-    this->LODMapper,
-    [&](vtkCompositePhongMapper* m) { m->SetInterpolation(interpolation); });
-  this->Modified();
-}
-
-void vtkPhongSurfaceRepresentation::SetClamp(bool clamp)
-{
-  ForBothMappers(
-    this->Mapper, this->LODMapper, [&](vtkCompositePhongMapper* m) { m->SetClamp(clamp); });
-  this->Modified();
-}
-
-void vtkPhongSurfaceRepresentation::SetUseGlobalAmbient(bool use)
-{
-  ForBothMappers(this->Mapper,
-    this->LODMapper,
-    [&](vtkCompositePhongMapper* m) { m->SetUseGlobalAmbient(use); });
-  this->Modified();
-}
-
-void vtkPhongSurfaceRepresentation::SetGlobalAmbient(double r, double g, double b)
-{
-  ForBothMappers(this->Mapper,
-    this->LODMapper,
-    [&](vtkCompositePhongMapper* m) { m->SetGlobalAmbient(r, g, b); });
-  this->Modified();
-}
-
-void vtkPhongSurfaceRepresentation::SetSpecialization(bool specialize)
-{
-  ForBothMappers(this->Mapper,
-    this->LODMapper,
-    [&](vtkCompositePhongMapper* m) { m->SetSpecialization(specialize); });
-  this->Modified();
-}
-
-void vtkPhongSurfaceRepresentation::SetReflectivity(double r, double g, double b)
-{
-  ForBothMappers(this->Mapper,
-    this->LODMapper,
-    [&](vtkCompositePhongMapper* m) { m->SetReflectivity(r, g, b); });
-  this->Modified();
+  return this->PhongSettings;
 }
 
 void vtkPhongSurfaceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "PhongSettings: " << this->PhongSettings.Get() << "\n";
 }
