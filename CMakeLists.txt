@@ -37,6 +37,13 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 include(LocalIlluminationWarnings)
 include(GNUInstallDirs)
 
+# An installed tree finds its own libraries wherever it is installed: each
+# library looks beside itself (ParaView's VTK sets this for its modules,
+# a plain VTK does not). Wrapping/Python adds the Python modules' way back.
+if(NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN")
+endif()
+
 find_package(glm REQUIRED)
 
 set(_li_vtk_components CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources

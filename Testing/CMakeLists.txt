@@ -54,12 +54,17 @@ if(LOCALILLUMINATION_BUILD_TESTING)
   set(_li_consumer_python)
   if(LOCALILLUMINATION_WRAP_PYTHON AND LOCALILLUMINATION_BUILD_PLUGIN)
     find_program(LOCALILLUMINATION_PVPYTHON NAMES pvpython REQUIRED)
-    set(_li_consumer_python -DPVPYTHON=${LOCALILLUMINATION_PVPYTHON}
+    set(_li_consumer_python -DPYTHON=${LOCALILLUMINATION_PVPYTHON}
       -DPYTHON_DESTINATION=${LOCALILLUMINATION_PYTHON_DESTINATION}
       -DPLUGIN=${LOCALILLUMINATION_PLUGIN_SUBDIR}/LocalIllumination.so)
+  elseif(LOCALILLUMINATION_WRAP_PYTHON)
+    # A VTK Python user without ParaView: the Python the VTK was wrapped for.
+    set(_li_consumer_python -DPYTHON=${Python3_EXECUTABLE}
+      -DPYTHON_DESTINATION=${LOCALILLUMINATION_PYTHON_DESTINATION})
   endif()
   add_test(NAME Consumer.FindPackage
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/Consumer
+      -DREADME=${PROJECT_SOURCE_DIR}/README.md
       -DWORK=${PROJECT_BINARY_DIR}/Testing/Consumer -DDISPLAY_FILE=${PROJECT_BINARY_DIR}/Testing/Xvfb/display
       ${_li_consumer_python} -P ${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake)
   set_tests_properties(Consumer.FindPackage PROPERTIES LABELS consumer TIMEOUT 600 FIXTURES_REQUIRED Xvfb)

@@ -230,7 +230,9 @@ public:
     const bool large = mesh.Cells() > 2000000;
     const int fastRuns = kFastRuns;
     const int vtkRuns = large ? kVtkRunsLarge : kVtkRuns;
+#ifdef LI_BENCH_HAVE_VTKM
     const int vtkmRuns = mesh.Cells() > 500000 ? kVtkmRunsLarge : kVtkmRuns;
+#endif
     std::vector<glm::vec3> normals(mesh.points.size());
     auto finish =
       [&](

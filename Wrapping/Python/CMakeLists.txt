@@ -19,6 +19,12 @@ vtk_module_python_default_destination(LOCALILLUMINATION_PYTHON_DESTINATION)
 set(LOCALILLUMINATION_PYTHON_DESTINATION "${LOCALILLUMINATION_PYTHON_DESTINATION}" PARENT_SCOPE)
 set(_li_python_package_dir "${PROJECT_BINARY_DIR}/${LOCALILLUMINATION_PYTHON_DESTINATION}/localillumination")
 
+# The Python modules (<site-packages>/localillumination/modules) find the
+# libraries in <libdir> relative to themselves.
+file(RELATIVE_PATH _li_python_to_lib "/${LOCALILLUMINATION_PYTHON_DESTINATION}/localillumination/modules"
+  "/${CMAKE_INSTALL_LIBDIR}")
+list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/${_li_python_to_lib}")
+
 vtk_module_wrap_python(
   MODULES             ${_li_modules}
   TARGET              LocalIllumination::pythonmodules
