@@ -10,6 +10,7 @@
 # defaults to ./build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+. "$here/Scripts/paths.sh"
 build=${1:-"$here/build"}
 
 # Open3D is an optional peer (the benchmark builds without it); install it
@@ -98,7 +99,7 @@ if command -v mpiexec >/dev/null; then
     echo "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
   } >"$mpi_out"
   for ranks in 1 2 4; do
-    LOCALILLUMINATION_PLUGIN="$build/lib/paraview-5.11/plugins/LocalIllumination/LocalIllumination.so" \
+    LOCALILLUMINATION_PLUGIN=$(li_plugin "$build") \
       xvfb-run -a mpiexec --allow-run-as-root --oversubscribe -np "$ranks" pvbatch \
       "$here/Testing/Benchmarks/BenchSurfaceNormalsMPI.py" --out "$mpi_out"
   done

@@ -113,8 +113,8 @@ prepare() {
   security=$(archive_uri security || true)
   echo "chroot: making $target ($suite) in $root from the apt sources' archive"
   command -v debootstrap >/dev/null || {
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq debootstrap >/dev/null
+    apt-get -o DPkg::Lock::Timeout=900 update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=900 install -y -qq debootstrap >/dev/null
   }
   unmount_all
   umount -R -l "$partial" 2>/dev/null || true

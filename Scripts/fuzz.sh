@@ -12,6 +12,7 @@
 # fixed). BUILD_DIR defaults to ./build-fuzz.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+. "$here/Scripts/paths.sh"
 limit=(-max_total_time=20)
 build=""
 while [ $# -gt 0 ]; do
@@ -25,7 +26,7 @@ build=${build:-"$here/build-fuzz"}
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is missing (Scripts/setup.sh installs clang)"; exit 1; }
 CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATION_FUZZ=ON \
   -DLOCALILLUMINATION_BUILD_PLUGIN=OFF -DLOCALILLUMINATION_BUILD_BENCHMARKS=OFF \
-  -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >"$build.configure.log" 2>&1 ||
+  -DVTK_DIR="$(li_paraview_vtk_dir)" >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
 targets=(FuzzPointNormals FuzzPhongShading FuzzReflectionField FuzzSurfaceNormals FuzzReflectionVectors)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"

@@ -7,6 +7,7 @@
 # Scripts/setup.sh's.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+. "$here/Scripts/paths.sh"
 build=${1:-"$here/build-sanitize"}
 "$here/Scripts/cgal-meshes.sh" "$build/_deps/cgal-meshes"
 # -O1 -g1: the optimization the sanitizers' documentation suggests, and line
@@ -16,7 +17,7 @@ build=${1:-"$here/build-sanitize"}
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATION_SANITIZE=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DLOCALILLUMINATION_BUILD_PLUGIN=OFF -DLOCALILLUMINATION_BUILD_BENCHMARKS=OFF \
-  -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >"$build.configure.log" 2>&1 ||
+  -DVTK_DIR="$(li_paraview_vtk_dir)" >"$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
 tests=(Core/TestCore Filters/TestImplicitNormals Filters/TestPhongLobeSource Filters/TestPhongMapping
   Filters/TestPhongShading Filters/TestReflectionVectors Filters/TestSurfaceNormals

@@ -46,14 +46,15 @@ case "$release/$vtk_only" in
     # config needs hdf5::hdf5 and NetCDF::NetCDF (CMakeLists.txt finds them
     # before ParaView). python3-dev: ParaView's config needs Python3's
     # development component. qt6-documentation-tools:
-    # qhelpgenerator, for the plugin's help pages. No clang-format: the
-    # formatting is decided by Debian 12's clang-format 14 (Testing/CMakeLists.txt).
-    packages=("${common[@]}" clang libclang-rt-19-dev
+    # qhelpgenerator, for the plugin's help pages. clang-format (19) only to
+    # say that the formatting is decided by Debian 12's clang-format 14
+    # (Testing/CMakeLists.txt).
+    packages=("${common[@]}" clang-format clang libclang-rt-19-dev
       paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev libfreetype-dev
       libhdf5-openmpi-dev libnetcdf-dev libdouble-conversion-dev python3-dev qt6-base-dev qt6-tools-dev qt6-tools-dev-tools
       qt6-documentation-tools python3-matplotlib) ;;
   bookworm/1)
-    packages=("${common[@]}" libvtk9-dev python3-dev) ;;
+    packages=("${common[@]}" clang-format libvtk9-dev python3-dev) ;;
   *)
     echo "setup: Debian 12 (bookworm) or 13 (trixie) expected, found '$release'$([ $vtk_only = 1 ] && echo ' (--vtk-only: Debian 12 only)')" >&2
     exit 1 ;;
@@ -70,8 +71,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo=sudo
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+  # Wait for another apt (Scripts/chroot.sh may be installing debootstrap).
+  lock=(-o DPkg::Lock::Timeout=900)
+  $sudo apt-get "${lock[@]}" update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get "${lock[@]}" install -y -qq "${missing[@]}" >/dev/null
 fi
 
 if [ "$release/$vtk_only" = trixie/0 ]; then

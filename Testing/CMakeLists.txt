@@ -31,12 +31,29 @@ if(LOCALILLUMINATION_BUILD_BENCHMARKS)
 endif()
 
 # Formatting is part of the contract: clang-format with the repository's
-# .clang-format must leave every source unchanged.
-find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)
+# .clang-format must leave every source unchanged. One version decides the
+# formatting, clang-format 14 (Debian 12's): other versions format some
+# constructs differently, so where only another one is found (Debian 13 has
+# 17 to 19) the test is registered but skipped, and says why.
+set(LOCALILLUMINATION_CLANG_FORMAT_VERSION 14)
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format-${LOCALILLUMINATION_CLANG_FORMAT_VERSION} clang-format)
+set(_li_clang_format_version "")
+if(CLANG_FORMAT_EXECUTABLE)
+  execute_process(COMMAND ${CLANG_FORMAT_EXECUTABLE} --version OUTPUT_VARIABLE _li_clang_format_output
+    ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  string(REGEX MATCH "version ([0-9]+)" _li_match "${_li_clang_format_output}")
+  set(_li_clang_format_version "${CMAKE_MATCH_1}")
+endif()
 if(LOCALILLUMINATION_BUILD_TESTING AND NOT CLANG_FORMAT_EXECUTABLE)
   li_tests_left_out("clang-format not found: Format.ClangFormat skipped")
-endif()
-if(LOCALILLUMINATION_BUILD_TESTING AND CLANG_FORMAT_EXECUTABLE)
+elseif(LOCALILLUMINATION_BUILD_TESTING AND
+    NOT _li_clang_format_version STREQUAL LOCALILLUMINATION_CLANG_FORMAT_VERSION)
+  set(_li_skip "Format.ClangFormat skipped: the formatting is decided by clang-format ${LOCALILLUMINATION_CLANG_FORMAT_VERSION} (Debian 12), this machine has ${_li_clang_format_version} (${CLANG_FORMAT_EXECUTABLE})")
+  message(STATUS "${_li_skip}")
+  add_test(NAME Format.ClangFormat
+    COMMAND ${CMAKE_COMMAND} -E echo "${_li_skip}")
+  set_tests_properties(Format.ClangFormat PROPERTIES LABELS format SKIP_REGULAR_EXPRESSION "skipped")
+elseif(LOCALILLUMINATION_BUILD_TESTING)
   file(GLOB_RECURSE _li_sources CONFIGURE_DEPENDS
     "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
     "${PROJECT_SOURCE_DIR}/Plugin/*.h" "${PROJECT_SOURCE_DIR}/Plugin/*.cxx"

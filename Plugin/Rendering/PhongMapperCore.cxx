@@ -69,8 +69,10 @@ bool DrawingIntoFloatTarget()
     buffer = buffer == GL_BACK ? GL_BACK_LEFT : buffer == GL_FRONT ? GL_FRONT_LEFT : buffer;
   }
   GLint type = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, static_cast<GLenum>(buffer),
-    GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER,
+    static_cast<GLenum>(buffer),
+    GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE,
+    &type);
   return type == GL_FLOAT;
 }
 

@@ -80,8 +80,9 @@ PhongSignature PhongScene::Update(vtkRenderer* renderer,
     v.Material.shininess = 1.0;
   }
   v.AmbientLight = settings->GetUseGlobalAmbient() ? glm::dvec3(settings->GetGlobalAmbient()[0],
-                                             settings->GetGlobalAmbient()[1], settings->GetGlobalAmbient()[2])
-                                         : GlobalAmbient(renderer);
+                                                       settings->GetGlobalAmbient()[1],
+                                                       settings->GetGlobalAmbient()[2])
+                                                   : GlobalAmbient(renderer);
 
   // World to view coordinates (rigid: VTK's view transform).
   vtkMatrix4x4* view = camera->GetModelViewTransformMatrix();
@@ -182,8 +183,8 @@ PhongSignature PhongScene::Update(vtkRenderer* renderer,
       s.Environment = EnvironmentKind::None;
     }
   }
-  s.PerVertex = perVertex && perVertexPossible &&
-    (!v.Lights.empty() || s.Environment != EnvironmentKind::None);
+  s.PerVertex =
+    perVertex && perVertexPossible && (!v.Lights.empty() || s.Environment != EnvironmentKind::None);
   if (!s.Specialize)
   {
     // One shader for every scene: only the settings are part of the signature.
@@ -201,7 +202,8 @@ bool WantsEnvironment(vtkRenderer* renderer, vtkPhongSettings* settings)
   {
     return false;
   }
-  return renderer->GetEnvironmentTexture() != nullptr || settings->GetEnvironmentTexture() != nullptr;
+  return renderer->GetEnvironmentTexture() != nullptr ||
+    settings->GetEnvironmentTexture() != nullptr;
 }
 
 } // namespace vtk

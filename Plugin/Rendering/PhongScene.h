@@ -35,8 +35,8 @@ namespace vtk
 /// What the mapper knows about the primitive being drawn.
 struct PhongPrimitiveState
 {
-  bool Lit = false;               ///< VTK would light it and no VTK pass overrides lighting
-  bool HaveNormals = false;       ///< the shader has a normal and vertexVC (VTK's light complexity > 0)
+  bool Lit = false;         ///< VTK would light it and no VTK pass overrides lighting
+  bool HaveNormals = false; ///< the shader has a normal and vertexVC (VTK's light complexity > 0)
   bool PerVertexPossible = false; ///< point normals and no geometry shader
   bool VtkColors = false;         ///< colours come per fragment from VTK (scalars, blocks)
   bool FloatTarget = false;       ///< the draw framebuffer's colour is floating point

@@ -56,7 +56,6 @@ std::string GlslSection(const std::string& name)
 namespace
 {
 
-
 void ReplaceAll(std::string& text, const std::string& what, const std::string& with)
 {
   vtkShaderProgram::Substitute(text, what, with, true);
@@ -177,7 +176,8 @@ std::string LightFunctions(const PhongSignature& s)
 /// LightFunctions holds Reflect already (the Phong specular term).
 bool LightsHaveReflect(const PhongSignature& s)
 {
-  return s.HasDirectLights() && (!s.Specialize || s.Specular) && s.Model == li::SpecularModel::Phong;
+  return s.HasDirectLights() && (!s.Specialize || s.Specular) &&
+    s.Model == li::SpecularModel::Phong;
 }
 
 /// The environment's functions for `s` (none without the term).
@@ -361,8 +361,7 @@ std::string UniformDeclarations(const PhongSignature& s, bool vertexStage)
   return os.str();
 }
 
-void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*>& shaders,
-  const PhongSignature& s)
+void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*>& shaders, const PhongSignature& s)
 {
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();

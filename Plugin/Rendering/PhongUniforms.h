@@ -21,7 +21,9 @@ struct PhongSignature;
 
 /// Sets the uniforms of `scene`'s last Update on `program`, binding the
 /// environment texture when the signature has the term.
-void SetPhongUniforms(vtkShaderProgram* program, PhongScene& scene, const PhongSignature& signature);
+void SetPhongUniforms(vtkShaderProgram* program,
+  PhongScene& scene,
+  const PhongSignature& signature);
 
 } // namespace vtk
 } // namespace li

@@ -89,9 +89,8 @@ protected:
     vtkRenderer* ren,
     vtkActor* actor) override
   {
-    li::vtk::PhongOverrides::SetLightingShaderParameters(*this->Core,
-      cellBO,
-      [&] { this->Base::SetLightingShaderParameters(cellBO, ren, actor); });
+    li::vtk::PhongOverrides::SetLightingShaderParameters(
+      *this->Core, cellBO, [&] { this->Base::SetLightingShaderParameters(cellBO, ren, actor); });
   }
 
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override

@@ -135,10 +135,8 @@ void vtkPhongMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> sh
   vtkRenderer* ren,
   vtkActor* actor)
 {
-  li::vtk::PhongOverrides::ReplaceShaderLight(this,
-    *this->Core,
-    shaders,
-    [&] { this->Superclass::ReplaceShaderLight(shaders, ren, actor); });
+  li::vtk::PhongOverrides::ReplaceShaderLight(
+    this, *this->Core, shaders, [&] { this->Superclass::ReplaceShaderLight(shaders, ren, actor); });
 }
 
 void vtkPhongMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO,

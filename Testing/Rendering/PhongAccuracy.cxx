@@ -312,7 +312,8 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
   {
     phong->SetInputData(sphere);
     phong->GetSettings()->SetShininess(s.shininess);
-    phong->GetSettings()->SetSpecularModel(s.blinn ? vtkPhongSettings::BLINN_PHONG : vtkPhongSettings::PHONG);
+    phong->GetSettings()->SetSpecularModel(
+      s.blinn ? vtkPhongSettings::BLINN_PHONG : vtkPhongSettings::PHONG);
     phong->GetSettings()->SetInterpolation(
       s.perVertex ? vtkPhongSettings::PER_VERTEX : vtkPhongSettings::PER_FRAGMENT);
     phong->GetSettings()->SetSpecialization(s.specialize);

@@ -284,9 +284,11 @@ struct EnvRig
   void Configure(Mapper* mapper, const EnvScene& s)
   {
     mapper->GetSettings()->SetReflectivity(s.kr.x, s.kr.y, s.kr.z);
-    mapper->GetSettings()->SetInterpolation(s.perVertex ? vtkPhongSettings::PER_VERTEX : vtkPhongSettings::PER_FRAGMENT);
+    mapper->GetSettings()->SetInterpolation(
+      s.perVertex ? vtkPhongSettings::PER_VERTEX : vtkPhongSettings::PER_FRAGMENT);
     mapper->GetSettings()->SetMaximumEnvironmentSize(s.maximumSize);
-    mapper->GetSettings()->SetSpecularModel(s.blinn ? vtkPhongSettings::BLINN_PHONG : vtkPhongSettings::PHONG);
+    mapper->GetSettings()->SetSpecularModel(
+      s.blinn ? vtkPhongSettings::BLINN_PHONG : vtkPhongSettings::PHONG);
     mapper->GetSettings()->SetSpecialization(s.specialize);
     if (s.onMapper)
     {

@@ -58,8 +58,8 @@ vtkPhongSurfaceRepresentation::~vtkPhongSurfaceRepresentation() = default;
 void vtkPhongSurfaceRepresentation::SetPhongSettings(vtkPhongSettings* settings)
 {
   this->PhongSettings = settings ? settings : vtkSmartPointer<vtkPhongSettings>::New().Get();
-  for (vtkMapper* mapper : { this->Mapper, this->LODMapper, this->BackfaceMapper,
-         this->LODBackfaceMapper })
+  for (vtkMapper* mapper :
+    { this->Mapper, this->LODMapper, this->BackfaceMapper, this->LODBackfaceMapper })
   {
     if (auto* phong = vtkCompositePhongMapper::SafeDownCast(mapper))
     {
