@@ -13,7 +13,8 @@
 # Scripts/setup.sh's own list for that release, installed by setup.sh inside;
 # it is cached in $LI_CHROOT_CACHE (default /var/cache/localillumination) and
 # made again when it is missing or its recipe (this script and setup.sh)
-# changed. Builds go to build-TARGET/ in the source tree. Needs root.
+# changed (LI_CHROOT_KEEP=1 keeps an existing one, for work on a branch whose
+# package list differs). Builds go to build-TARGET/ in the source tree. Needs root.
 #
 #   bash Scripts/chroot.sh paraview-5.13                # suite + demo on ParaView 5.13
 #   bash Scripts/chroot.sh vtk-9.1                      # suite on VTK 9.1 without ParaView
@@ -106,6 +107,10 @@ recipe="$recipe_version $suite $(bash "$here/Scripts/setup.sh" "${flags[@]}" --l
 
 prepare() {
   if [ -f "$root/.li-recipe" ] && [ "$(cat "$root/.li-recipe")" = "$recipe" ]; then
+    return 0
+  fi
+  if [ -f "$root/.li-recipe" ] && [ -n "${LI_CHROOT_KEEP:-}" ]; then
+    echo "chroot: $target's recipe differs from this tree's; kept as it is (LI_CHROOT_KEEP)" >&2
     return 0
   fi
   local uri security partial="$root.partial" start=$SECONDS
