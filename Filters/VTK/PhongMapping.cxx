@@ -54,95 +54,76 @@ glm::dvec3 TransformPoint(vtkMatrix4x4* m, const glm::dvec3& p)
   return glm::dvec3(out[0] / w, out[1] / w, out[2] / w);
 }
 
-/// Checks the VTK fields themselves, before mapping.
-bool CheckVtkFields(vtkLight* light, std::string& error)
+/**
+ * The one translation of a failed li::ValidateLight into VTK's terms: the
+ * vtkLight field behind the core field (the colour or the Intensity that
+ * scales it, Position or FocalPoint behind a direction, ConeAngle behind the
+ * cosine of the cone), and its value. `position` and `focalPoint` are the
+ * light's in world space.
+ */
+std::string VtkLightMessage(vtkLight* light,
+  const li::ParameterCheck& check,
+  const glm::dvec3& position,
+  const glm::dvec3& focalPoint)
 {
-  const struct
+  const std::string field = check.field;
+  const bool nonFinite = check.status == li::Status::NonFinite;
+  auto vector = [&](const char* name, const glm::dvec3& value)
   {
-    const char* name;
-    glm::dvec3 value;
-    bool nonNegative;
-  } vectors[] = {
-    { "AmbientColor", ToVec(light->GetAmbientColor()), true },
-    { "DiffuseColor", ToVec(light->GetDiffuseColor()), true },
-    { "SpecularColor", LightSpecularColor(light), true },
-    { "Position", ToVec(light->GetPosition()), false },
-    { "FocalPoint", ToVec(light->GetFocalPoint()), false },
-    { "AttenuationValues", ToVec(light->GetAttenuationValues()), false },
+    return std::string(name) + (nonFinite ? " must be finite" : " must be non-negative") +
+      ", got " + Format(value);
   };
-  for (const auto& v : vectors)
+  if (field == "ambient" || field == "diffuse" || field == "specular")
   {
-    if (!li::IsFinite(v.value))
+    const double intensity = light->GetIntensity();
+    if (!std::isfinite(intensity) || intensity < 0)
     {
-      error = std::string(v.name) + " must be finite, got " + Format(v.value);
-      return false;
+      return "Intensity must be finite and >= 0, got " + Format(intensity);
     }
-    if (v.nonNegative && (v.value.x < 0 || v.value.y < 0 || v.value.z < 0))
+    if (field == "ambient")
     {
-      error = std::string(v.name) + " must be non-negative, got " + Format(v.value);
-      return false;
+      return vector("AmbientColor", ToVec(light->GetAmbientColor()));
     }
+    return field == "diffuse" ? vector("DiffuseColor", ToVec(light->GetDiffuseColor()))
+                              : vector("SpecularColor", LightSpecularColor(light));
   }
-  const double intensity = light->GetIntensity();
-  if (!std::isfinite(intensity) || intensity < 0)
+  if (field == "position" || field == "toLight" || field == "spotAxis")
   {
-    error = "Intensity must be finite and >= 0, got " + Format(intensity);
-    return false;
+    if (!li::IsFinite(ToVec(light->GetPosition())))
+    {
+      return "Position must be finite, got " + Format(ToVec(light->GetPosition()));
+    }
+    if (field != "position" && !li::IsFinite(ToVec(light->GetFocalPoint())))
+    {
+      return "FocalPoint must be finite, got " + Format(ToVec(light->GetFocalPoint()));
+    }
+    if (nonFinite)
+    {
+      return "Position/FocalPoint are not finite in world space (camera or TransformMatrix): " +
+        Format(position) + ", " + Format(focalPoint);
+    }
+    return std::string(field == "toLight" ? "Position - FocalPoint (light direction)"
+                                          : "FocalPoint - Position (spot axis)") +
+      " must be non-zero: Position " + Format(position) + " and FocalPoint " + Format(focalPoint) +
+      " coincide";
   }
-  if (!std::isfinite(light->GetConeAngle()))
+  if (field == "attenuation")
   {
-    error = "ConeAngle must be finite, got " + Format(light->GetConeAngle());
-    return false;
+    return std::string("AttenuationValues must be ") +
+      (nonFinite ? "finite" : "non-negative and not all zero") + ", got " +
+      Format(ToVec(light->GetAttenuationValues()));
   }
-  if (!std::isfinite(light->GetExponent()))
+  if (field == "cosCutoff")
   {
-    error = "Exponent must be finite, got " + Format(light->GetExponent());
-    return false;
+    return std::string("ConeAngle must be ") + (nonFinite ? "finite" : "in (0, 90) degrees") +
+      ", got " + Format(light->GetConeAngle());
   }
-  return true;
-}
-
-/// The VTK field behind a field of li::Light, for error messages.
-const char* VtkFieldOf(const char* coreField)
-{
-  const std::string f = coreField;
-  if (f == "ambient")
+  if (field == "spotExponent")
   {
-    return "AmbientColor";
+    return std::string("Exponent must be ") + (nonFinite ? "finite" : ">= 0") + ", got " +
+      Format(light->GetExponent());
   }
-  if (f == "diffuse")
-  {
-    return "DiffuseColor";
-  }
-  if (f == "specular")
-  {
-    return "SpecularColor";
-  }
-  if (f == "position")
-  {
-    return "Position";
-  }
-  if (f == "spotAxis")
-  {
-    return "FocalPoint - Position (spot axis)";
-  }
-  if (f == "toLight")
-  {
-    return "Position - FocalPoint (light direction)";
-  }
-  if (f == "attenuation")
-  {
-    return "AttenuationValues";
-  }
-  if (f == "cosCutoff")
-  {
-    return "ConeAngle";
-  }
-  if (f == "spotExponent")
-  {
-    return "Exponent";
-  }
-  return coreField;
+  return field + ": " + li::ToString(check.status);
 }
 } // namespace
 
@@ -215,11 +196,6 @@ bool ConvertLight(vtkLight* light,
   {
     return true; // absent, whatever its other fields hold
   }
-  if (!CheckVtkFields(light, error))
-  {
-    return false;
-  }
-
   // World-space position and focal point.
   glm::dvec3 position;
   glm::dvec3 focalPoint;
@@ -262,13 +238,6 @@ bool ConvertLight(vtkLight* light,
     position = ToVec(p);
     focalPoint = ToVec(f);
   }
-  if (!li::IsFinite(position) || !li::IsFinite(focalPoint))
-  {
-    error = "Position/FocalPoint are not finite in world space (camera or TransformMatrix): " +
-      Format(position) + ", " + Format(focalPoint);
-    return false;
-  }
-
   const double intensity = light->GetIntensity();
   out.type = MappedLightType(light);
   out.ambient = ToVec(light->GetAmbientColor()) * intensity;
@@ -288,41 +257,20 @@ bool ConvertLight(vtkLight* light,
       break;
     case li::LightType::Spot:
     {
-      const double cone = light->GetConeAngle();
-      if (!(cone > 0.0 && cone < 90.0))
-      {
-        error = "ConeAngle must be in (0, 90) degrees, got " + Format(cone);
-        return false;
-      }
-      if (!(light->GetExponent() >= 0.0))
-      {
-        error = "Exponent must be >= 0, got " + Format(light->GetExponent());
-        return false;
-      }
       out.spotAxis = focalPoint - position;
-      out.cosCutoff = std::cos(cone * M_PI / 180.0);
+      // The half angle in (0, 90) degrees becomes its cosine in (0, 1). The
+      // cosine cannot tell -5 from 5 degrees: a ConeAngle <= 0 becomes 1 (a
+      // cone of no width), NaN stays NaN, and ValidateLight refuses both.
+      const double cone = light->GetConeAngle();
+      out.cosCutoff = cone > 0.0 || std::isnan(cone) ? std::cos(cone * M_PI / 180.0) : 1.0;
       break;
     }
   }
+  // Every field is validated once, by the core, and reported in VTK's terms.
   const li::ParameterCheck check = li::ValidateLight(out);
   if (!check.Ok())
   {
-    const std::string field = VtkFieldOf(check.field);
-    std::string detail;
-    if (std::string(check.field) == "attenuation")
-    {
-      detail = " must be finite, non-negative and not all zero, got " + Format(out.attenuation);
-    }
-    else if (std::string(check.field) == "toLight" || std::string(check.field) == "spotAxis")
-    {
-      detail = " must be non-zero: Position " + Format(position) + " and FocalPoint " +
-        Format(focalPoint) + " coincide";
-    }
-    else
-    {
-      detail = std::string(": ") + li::ToString(check.status);
-    }
-    error = field + detail;
+    error = VtkLightMessage(light, check, position, focalPoint);
     return false;
   }
   present = true;

@@ -30,8 +30,8 @@
       </LightSpecularColorProperty>
       <DoubleVectorProperty command="SetAttenuationValues" default_values="1 0 0" name="AttenuationValues"
         label="Attenuation" number_of_elements="3">
-        <DoubleRangeDomain name="range" min="0 0 0" />
-        <Documentation>1/(a + b q + c q^2) for positional lights. Default: (1, 0, 0).</Documentation>
+        <Documentation>1/(a + b q + c q^2) for positional lights: a, b, c finite, non-negative and
+          not all zero (checked where the light is used, with an error naming the light). Default: (1, 0, 0).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty command="SetExponent" default_values="1" name="Exponent"
         label="Spot Exponent" number_of_elements="1">

@@ -38,6 +38,7 @@
 #include "vtkUniforms.h"
 #include "vtkTextureObject.h"
 #include "vtkNew.h"
+#include "PhongShaderSource.h" // li::vtk::GlslSection
 #include "vtkPhongMapper.h"
 #include "vtkPhongSettings.h"
 #include "vtkPolyData.h"
@@ -445,31 +446,17 @@ void EnvironmentSection(vtkPolyData* mesh,
   }
 }
 
-/// The GLSL from "//LI::Section <name>" to the next section line of `path`
-/// (the sections PhongShaderGenerator copies into the product's shader).
-std::string GlslSection(const std::string& path, const std::string& name)
+/// The product's GLSL section `name` (li::vtk::GlslSection, the sections the
+/// Phong mappers copy into their shaders); exits on an unknown name.
+std::string GlslSection(const std::string& name)
 {
-  std::ifstream in(path);
-  std::string line, out;
-  bool inside = false;
-  while (std::getline(in, line))
+  const std::string code = li::vtk::GlslSection(name);
+  if (code.rfind("#error", 0) == 0)
   {
-    if (line.rfind("//LI::Section ", 0) == 0)
-    {
-      inside = line == "//LI::Section " + name;
-      continue;
-    }
-    if (inside)
-    {
-      out += line + "\n";
-    }
-  }
-  if (out.empty())
-  {
-    std::cerr << "no section " << name << " in " << path << "\n";
+    std::cerr << "no GLSL section " << name << "\n";
     std::exit(1);
   }
-  return out;
+  return code;
 }
 
 /// 4. What bounds the term's cost here: VTK's default mapper (1 distant light)
@@ -486,14 +473,10 @@ void EnvironmentBoundSection(vtkPolyData* mesh,
   std::ostream& md,
   std::ostream& csv)
 {
-  const std::string glsl = LI_GLSL_DIR;
-  const std::string functions = GlslSection(glsl + "/PhongTerms.glsl", "SafeNormalize") +
-    GlslSection(glsl + "/PhongTerms.glsl", "Reflect") +
-    GlslSection(glsl + "/Environment.glsl", "EnvironmentDirection") +
-    GlslSection(glsl + "/Environment.glsl", "EquirectangularCoordinates") +
-    GlslSection(glsl + "/Environment.glsl", "BilinearLookup") +
-    GlslSection(glsl + "/Environment.glsl", "EquirectangularLookup") +
-    GlslSection(glsl + "/Environment.glsl", "SampleEnvironment");
+  const std::string functions = GlslSection("SafeNormalize") + GlslSection("Reflect") +
+    GlslSection("EnvironmentDirection") + GlslSection("EquirectangularCoordinates") +
+    GlslSection("BilinearLookup") + GlslSection("EquirectangularLookup") +
+    GlslSection("SampleEnvironment");
   // After VTK's lighting: the view vector and the (normalized, two-sided)
   // normal of VTK's fragment shader, as vtkPhongMapper's li_v and n.
   const std::string prelude = "  vec3 li_v = SafeNormalize(-vertexVC.xyz);\n"

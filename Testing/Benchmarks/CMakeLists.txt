@@ -82,8 +82,8 @@ if(TARGET LocalIlluminationPhongAccuracy)
   target_link_libraries(BenchPhongMapper PRIVATE LocalIlluminationPhongAccuracy
     LocalIllumination::Rendering LocalIllumination::Filters LocalIllumination::IO VTK::RenderingCore VTK::RenderingOpenGL2 VTK::FiltersSources
     VTK::CommonDataModel)
-  target_compile_definitions(BenchPhongMapper PRIVATE
-    LI_GLSL_DIR="${PROJECT_SOURCE_DIR}/Plugin/Rendering/glsl")
+  # The product's GLSL sections (li::vtk::GlslSection, Plugin/Rendering/PhongShaderSource.h).
+  target_include_directories(BenchPhongMapper PRIVATE "${PROJECT_SOURCE_DIR}/Plugin/Rendering")
   localillumination_warnings(BenchPhongMapper)
   vtk_module_autoinit(TARGETS BenchPhongMapper MODULES VTK::RenderingOpenGL2)
 endif()

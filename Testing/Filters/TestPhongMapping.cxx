@@ -262,7 +262,6 @@ TEST(PhongMapping, InvalidParametersNameTheLightAndField)
     { "light 1 (spot): ConeAngle must be in (0, 90) degrees, got 0",
       [](vtkLight* l) { l->SetConeAngle(0); } },
     { "ConeAngle must be finite", [](vtkLight* l) { l->SetConeAngle(kNaN); } },
-    { "ConeAngle must be finite", [](vtkLight* l) { l->SetConeAngle(kInf); } },
     { "light 1 (spot): AttenuationValues", [](vtkLight* l) { l->SetAttenuationValues(0, 0, 0); } },
     { "AttenuationValues", [](vtkLight* l) { l->SetAttenuationValues(1, -1, 0); } },
     { "AttenuationValues must be finite",
@@ -285,6 +284,10 @@ TEST(PhongMapping, InvalidParametersNameTheLightAndField)
     EXPECT_NE(error.find(c.expect), std::string::npos)
       << "expected \"" << c.expect << "\" in \"" << error << "\"";
   }
+  // ConeAngle >= 90 is no cone, in VTK as here: an infinite one gives a point light.
+  vtkSmartPointer<vtkLight> wide = SpotLight();
+  wide->SetConeAngle(kInf);
+  EXPECT_EQ(Convert(wide).type, li::LightType::Point);
   vtkNew<vtkLight> distant;
   distant->SetFocalPoint(distant->GetPosition());
   const std::string error = ErrorOf(distant);

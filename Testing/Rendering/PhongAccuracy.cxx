@@ -18,9 +18,12 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
+#include "vtkToneMappingPass.h"
+#include "vtkOpenGLRenderer.h"
 
 #include <glm/geometric.hpp>
 
@@ -297,7 +300,31 @@ std::string FragmentSource(const AccuracyScene& scene)
   return LastSource;
 }
 
-Errors Measure(const AccuracyScene& s, int timedFrames)
+glm::dvec3 ToneMap(const glm::dvec3& c, int type, double exposure)
+{
+  glm::dvec3 out;
+  for (int ch = 0; ch < 3; ++ch)
+  {
+    const double linear = std::pow(std::max(c[ch], 0.0), 2.2);
+    double toned = linear;
+    switch (type)
+    {
+      case 0:
+        toned = std::min(linear, 1.0);
+        break;
+      case 1:
+        toned = linear / (linear + 1.0);
+        break;
+      default:
+        toned = 1.0 - std::exp(-linear * exposure);
+        break;
+    }
+    out[ch] = std::pow(toned, 1.0 / 2.2);
+  }
+  return out;
+}
+
+Errors Measure(const AccuracyScene& s, int timedFrames, std::string* signature)
 {
   vtkSmartPointer<vtkPolyData> sphere = ExactSphere(s.theta, s.phi);
   vtkNew<vtkActor> actor;
@@ -317,6 +344,7 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
     phong->GetSettings()->SetInterpolation(
       s.perVertex ? vtkPhongSettings::PER_VERTEX : vtkPhongSettings::PER_FRAGMENT);
     phong->GetSettings()->SetSpecialization(s.specialize);
+    phong->GetSettings()->SetClamp(s.clamp);
     actor->SetMapper(phong);
   }
   vtkProperty* property = actor->GetProperty();
@@ -342,11 +370,30 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
   camera->SetFocalPoint(0, 0, 0);
   camera->SetViewUp(0, 1, 0);
   camera->SetViewAngle(40);
+  if (s.parallel)
+  {
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(1.3);
+  }
   renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+  vtkNew<vtkToneMappingPass> toneMapping;
+  vtkNew<vtkRenderStepsPass> steps;
+  if (s.toneMapping >= 0)
+  {
+    toneMapping->SetToneMappingType(s.toneMapping);
+    toneMapping->SetExposure(static_cast<float>(s.exposure));
+    toneMapping->SetDelegatePass(steps);
+    vtkOpenGLRenderer::SafeDownCast(renderer)->SetPass(toneMapping);
+  }
   vtkSmartPointer<vtkRenderWindow> window = MakeOffscreenWindow(s.size, s.size);
   window->AddRenderer(renderer);
   const OIIO::ImageBuf image = Capture(window);
   LastSource = s.stock ? std::string() : phong->GetLastFragmentShaderSource();
+  const std::string shaderSignature = s.stock ? std::string() : phong->GetShaderSignature();
+  if (signature)
+  {
+    *signature = shaderSignature;
+  }
 
   Errors errors;
   if (timedFrames > 0)
@@ -378,7 +425,14 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
   li::ShadingOptions<double> options;
   options.globalAmbient = li::vtk::GlobalAmbient(renderer);
   options.specular = s.blinn ? li::SpecularModel::BlinnPhong : li::SpecularModel::Phong;
-  options.clamp = true;
+  // Where the shader clamps (its signature says so; VTK's stock mapper never
+  // does, but an 8-bit frame clamps what it draws).
+  options.clamp = s.stock ? s.toneMapping < 0
+                          : (" " + shaderSignature + " ").find(" clamp ") != std::string::npos;
+  if (s.twinClamp >= 0)
+  {
+    options.clamp = s.twinClamp == 1;
+  }
 
   const int n = s.size;
   const SphereHits hits = CastSphere(camera, n);
@@ -397,7 +451,7 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
       // grazing angles): a pixel whose ray segment p -+ DepthTolerance crosses
       // a spot's cone edge may fall on either side of the discontinuity.
       bool onEdge = false;
-      const glm::dvec3 d = glm::normalize(p - eye);
+      const glm::dvec3 d = hits.direction[hits.Index(row, col)];
       for (const li::Light<double>& light : lights)
       {
         if (light.type == li::LightType::Spot)
@@ -418,12 +472,16 @@ Errors Measure(const AccuracyScene& s, int timedFrames)
       li::SurfacePoint<double> point;
       point.position = p;
       point.normal = p;
-      point.toEye = eye - p;
+      // Parallel projection: every fragment looks along the view direction.
+      point.toEye = s.parallel ? -hits.direction[hits.Index(row, col)] : eye - p;
       const li::ShadeResult<double> expected = li::PhongShading(
         point, material, li::Span<const li::Light<double>>(lights.data(), lights.size()), options);
       float actual[3];
       image.getpixel(col, row, actual, 3);
-      errors.Add(actual, expected.color, row, col);
+      errors.Add(actual,
+        s.toneMapping >= 0 ? ToneMap(expected.color, s.toneMapping, s.exposure) : expected.color,
+        row,
+        col);
     }
   }
   errors.Finish();

@@ -39,6 +39,16 @@ struct AccuracyScene
   bool stock = false;         ///< VTK's vtkOpenGLPolyDataMapper instead
   int theta = 512, phi = 256; ///< tessellation of the sphere
   int size = 256;             ///< window width = height
+  bool parallel = false;      ///< parallel projection (v = the view direction everywhere)
+  int clamp = 2;              ///< vtkPhongSettings::Clamp (2: CLAMP_AUTOMATIC)
+  /// Render through vtkToneMappingPass (which draws into a float target) with
+  /// this ToneMappingType (-1: no pass) and Exposure; the twin's colour then
+  /// goes through the pass's curve (ToneMap).
+  int toneMapping = -1;
+  double exposure = 1.0;
+  /// The twin clamps where the shader does (-1, from the signature), or
+  /// never (0) or always (1): to show that a comparison tells them apart.
+  int twinClamp = -1;
 
   static AccuracyScene Distant();
   static AccuracyScene Point();
@@ -91,12 +101,19 @@ struct SphereHits
 };
 SphereHits CastSphere(vtkCamera* camera, int size);
 
+/// vtkToneMappingPass's curve for `type` (0 Clamp, 1 Reinhard, 2 Exponential)
+/// on a linear colour c: c^2.2, the tone curve, then the power 1/2.2, as its
+/// fragment shader does.
+glm::dvec3 ToneMap(const glm::dvec3& c, int type, double exposure);
+
 /// The unit sphere with exact normals n = p/|p| (vtkSphereSource's tessellation).
 vtkSmartPointer<vtkPolyData> ExactSphere(int theta, int phi);
 
 /// Renders `scene` and compares it with the CPU twin. `timedFrames` > 0 also
-/// times that many further frames (median in Errors::milliseconds).
-Errors Measure(const AccuracyScene& scene, int timedFrames = 0);
+/// times that many further frames (median in Errors::milliseconds). The
+/// twin's colour is clamped where the mapper's signature says the shader
+/// clamps; `signature`, when given, receives it.
+Errors Measure(const AccuracyScene& scene, int timedFrames = 0, std::string* signature = nullptr);
 
 /// The fragment shader vtkPhongMapper generates for `scene` (renders once).
 std::string FragmentSource(const AccuracyScene& scene);

@@ -11,6 +11,7 @@
 // that row 0 is the bottom (v = 0), as in a vtkImageData.
 #include "EnvironmentImages.h"
 #include "EnvironmentInput.h"
+#include "ImageCompare.h"
 #include "PhongAccuracy.h"
 #include "PhongMapping.h"
 #include "RenderCapture.h"
@@ -613,6 +614,70 @@ TEST(PhongEnvironment, ConstantEnvironmentAddsKrE0)
       EXPECT_LE(e.max[c], 1.0 / 255.0) << "channel " << c << ": " << e.ToString();
     }
     EXPECT_TRUE(Has(rig.Signature(), "environment=equirectangular")) << rig.Signature();
+  }
+}
+
+TEST(PhongEnvironment, TheTermNeedsNoLight)
+{
+  // With no light switched on VTK gives a shader no normal; the mirror term
+  // asks for one, so a mirror sphere in an environment shows it without any
+  // light, exactly as with a black light (which VTK counts): kr E0 on a
+  // constant environment, and the same pixels as with the black light on the
+  // city, per fragment and per vertex, for both mapper classes.
+  const glm::dvec3 e0(0.3, 0.5, 0.2);
+  for (const bool perVertex : { false, true })
+  {
+    for (const bool composite : { false, true })
+    {
+      SCOPED_TRACE(
+        std::string(perVertex ? "per vertex" : "per fragment") + (composite ? ", composite" : ""));
+      EnvScene s;
+      s.texture = MakeTexture(MakeImage(32, 16, [&](int, int) { return e0; }));
+      s.kr = glm::dvec3(0.5, 0.4, 0.9);
+      s.lights = {};
+      s.perVertex = perVertex;
+      s.composite = composite;
+      EnvRig rig(s);
+      const OIIO::ImageBuf image = rig.Render();
+      EXPECT_TRUE(Has(rig.Signature(), "environment=equirectangular")) << rig.Signature();
+      EXPECT_FALSE(Has(rig.Signature(), "no-normals")) << rig.Signature();
+      Errors e;
+      const SphereHits hits = CastSphere(rig.renderer->GetActiveCamera(), Size);
+      for (int row = 0; row < Size; ++row)
+      {
+        for (int col = 0; col < Size; ++col)
+        {
+          if (hits.Interior(row, col))
+          {
+            float actual[3];
+            image.getpixel(col, row, actual, 3);
+            e.Add(actual, glm::clamp(s.kr * e0, 0.0, 1.0));
+          }
+        }
+      }
+      e.Finish();
+      std::cout << "no light, constant environment: " << e.ToString() << "\n";
+      ASSERT_GT(e.pixels, 10000u);
+      for (int c = 0; c < 3; ++c)
+      {
+        EXPECT_LE(e.max[c], 1.0 / 255.0) << "channel " << c << ": " << e.ToString();
+      }
+
+      EnvScene city = CityScene();
+      city.theta = 256;
+      city.phi = 128;
+      city.perVertex = perVertex;
+      city.composite = composite;
+      EnvRig withBlackLight(city);
+      const OIIO::ImageBuf expected = withBlackLight.Render();
+      city.lights = {};
+      EnvRig withoutLight(city);
+      const li::testing::ImageComparison d =
+        li::testing::CompareImages(withoutLight.Render(), expected);
+      EXPECT_EQ(d.maxError, 0.0) << "the city without a light differs from the city with a "
+                                    "black light: "
+                                 << d.message;
+    }
   }
 }
 

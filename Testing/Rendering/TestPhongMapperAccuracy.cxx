@@ -121,3 +121,69 @@ TEST(PhongMapperAccuracy, StockMapperFigures)
   EXPECT_GT(std::max(h.max[0], std::max(h.max[1], h.max[2])), 2.0 / 255.0)
     << "VTK's headlight shortcut should differ from the model: " << h.ToString();
 }
+
+// Parallel projection: the view vector is the view direction at every
+// fragment (v = (0, 0, 1) in view coordinates). The twin is evaluated
+// orthographically; VTK's stock mapper takes v from the fragment's position
+// as in a perspective view, which moves its highlight: measured beside ours.
+TEST(PhongMapperAccuracy, ParallelProjectionIsOrthographic)
+{
+  for (const bool perVertex : { false, true })
+  {
+    AccuracyScene s = AccuracyScene::Distant();
+    s.parallel = true;
+    s.perVertex = perVertex;
+    ExpectAccurate(s, perVertex ? "parallel projection, per vertex" : "parallel projection");
+  }
+  AccuracyScene stock = AccuracyScene::Distant();
+  stock.parallel = true;
+  stock.stock = true;
+  const Errors e = Measure(stock);
+  std::cout << "VTK stock mapper, parallel projection, one distant light: " << e.ToString() << "\n";
+  EXPECT_GT(std::max(e.max[0], std::max(e.max[1], e.max[2])), 8.0 / 255.0)
+    << "VTK's parallel-projection highlight should differ from the orthographic model: "
+    << e.ToString();
+}
+
+// An HDR pass (vtkToneMappingPass, which draws the scene into a float
+// target, as ParaView's tone mapping does): with Clamp Automatic (the
+// default) the pass gets the model's unclamped colour, as from VTK's own
+// lighting; with Clamp On it gets the colour clamped to [0, 1]. A scene whose
+// highlight exceeds 1 tells them apart through the pass's exponential curve.
+TEST(PhongMapperAccuracy, FloatTargetGetsTheUnclampedColour)
+{
+  AccuracyScene s = AccuracyScene::Distant();
+  s.lights[0]->SetIntensity(1.8);
+  s.kd = 0.8;
+  s.ks = 0.9;
+  s.toneMapping = 2; // Exponential
+  s.exposure = 0.4;
+  std::string signature;
+  const Errors automatic = Measure(s, 0, &signature);
+  std::cout << "tone mapping, Clamp Automatic: " << automatic.ToString() << " (" << signature
+            << ")\n";
+  EXPECT_EQ((" " + signature + " ").find(" clamp "), std::string::npos)
+    << "Automatic clamps nothing into a float target: " << signature;
+  ExpectAccurate(s, "tone mapping, Clamp Automatic (unclamped model)");
+
+  s.clamp = 1; // vtkPhongSettings::CLAMP_ON
+  Measure(s, 0, &signature);
+  EXPECT_NE((" " + signature + " ").find(" clamp "), std::string::npos) << signature;
+  ExpectAccurate(s, "tone mapping, Clamp On (clamped model)");
+
+  // The comparison tells the two apart: a clamped frame against the unclamped
+  // model is off at the highlight (what Automatic's check would see if the
+  // shader clamped).
+  s.twinClamp = 0;
+  const Errors clampedFrame = Measure(s);
+  std::cout << "tone mapping, Clamp On against the unclamped model: " << clampedFrame.ToString()
+            << "\n";
+  EXPECT_GT(
+    std::max(clampedFrame.max[0], std::max(clampedFrame.max[1], clampedFrame.max[2])), 10.0 / 255.0)
+    << clampedFrame.ToString();
+
+  // Without the pass (an 8-bit target) Automatic clamps in the shader.
+  AccuracyScene plain = AccuracyScene::Distant();
+  Measure(plain, 0, &signature);
+  EXPECT_NE((" " + signature + " ").find(" clamp "), std::string::npos) << signature;
+}
