@@ -54,7 +54,7 @@ case "$release/$vtk_only" in
       libhdf5-openmpi-dev libnetcdf-dev libdouble-conversion-dev python3-dev qt6-base-dev qt6-tools-dev qt6-tools-dev-tools
       qt6-documentation-tools python3-matplotlib) ;;
   bookworm/1)
-    packages=("${common[@]}" clang-format libvtk9-dev python3-dev) ;;
+    packages=("${common[@]}" clang-format libvtk9-dev python3-dev python3-numpy) ;;
   *)
     echo "setup: Debian 12 (bookworm) or 13 (trixie) expected, found '$release'$([ $vtk_only = 1 ] && echo ' (--vtk-only: Debian 12 only)')" >&2
     exit 1 ;;
