@@ -1,7 +1,7 @@
 # pvbatch Scripts/demo.py OUTPUT.png  (run by Scripts/demo.sh)
 #
 # The Stanford bunny (CGAL's bunny00, 75,408 triangles, Data/Meshes/bunny00.vtp)
-# through the plugin: Surface Normals, Reflection Vectors (arrows for one
+# through the plugin: Weighted Surface Normals, Reflection Vectors (arrows for one
 # light) and a Phong Surface lit by global ambient, a point light with
 # attenuation, a spot light and a distant light; then the same Phong Surface
 # with a mirror-reflection term in an HDR environment (Data/Environments/
@@ -155,9 +155,9 @@ writer.SetInputConnection(append.GetOutputPort())
 writer.Write()
 os.remove(stock)
 os.remove(mirror)
-print("wrote", output)
-print("wrote", output[:-4] + "-compare.png",
-      "(left: ParaView's default lighting, middle: Phong Surface, right: with mirror reflection)")
-sys.stdout.flush()
+# Straight to the process's stdout: ParaView 5.13's pvbatch hands Python's
+# stdout to VTK's output window, whose buffer os._exit would drop.
+os.write(1, ("wrote %s\nwrote %s (left: ParaView's default lighting, middle: Phong Surface, right: with "
+             "mirror reflection)\n" % (output, output[:-4] + "-compare.png")).encode())
 del view
 os._exit(0)

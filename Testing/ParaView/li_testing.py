@@ -1,6 +1,7 @@
 """Helpers for the pvbatch tests: checks that count failures, and the image
 comparison of Testing/Support/ImageCompare.h (same thresholds, same
 LI_REGENERATE_BASELINES switch) for screenshots saved by ParaView."""
+import io
 import os
 import sys
 
@@ -8,6 +9,17 @@ import numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
+def print_to_the_process_stdout():
+    """ParaView 5.13's pvbatch hands Python's stdout to VTK's output window,
+    whose buffer the os._exit of finish() drops with every message: print
+    straight to the process's stdout (line-buffered) where stdout is not a file."""
+    try:
+        sys.stdout.fileno()
+    except (AttributeError, OSError, io.UnsupportedOperation):
+        sys.stdout = open(1, "w", buffering=1, closefd=False)
+
+
+print_to_the_process_stdout()
 SOURCE_DIR = os.environ["LOCALILLUMINATION_SOURCE_DIR"]
 OUTPUT_DIR = os.environ.get("LOCALILLUMINATION_OUTPUT_DIR", os.getcwd())
 FAIL_DIFFERENCE = 2.0 / 255.0
