@@ -67,6 +67,29 @@ if(LOCALILLUMINATION_BUILD_PLUGIN)
     endif()
   endif()
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
+  # Who makes the plugin's help pages (Plugin/ParaView/CMakeLists.txt):
+  # ParaView under Qt 5, the plugin itself under Qt 6 (Plugin/ParaView/Help),
+  # with Qt 6's Help and qhelpgenerator, and linking ParaView's pqCore and
+  # pqComponents, whose imported targets lead to Qt 6's targets and, through
+  # ParaView's VTK (VTK::libxml2, VTK::vtkxdmfcore), to LibXml2::LibXml2 and
+  # Boost::boost, which ParaView's config does not find when only
+  # RemotingViews is requested. Found here, beside those imported targets.
+  set(LOCALILLUMINATION_HELP_PAGES_FROM paraview)
+  if(PARAVIEW_USE_QT AND DEFINED PARAVIEW_QT_MAJOR_VERSION AND PARAVIEW_QT_MAJOR_VERSION VERSION_GREATER 5)
+    set(LOCALILLUMINATION_HELP_PAGES_FROM localillumination)
+    find_package(Qt6 COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Help Tools)
+    if(NOT Qt6_FOUND OR NOT TARGET Qt6::qhelpgenerator)
+      message(FATAL_ERROR
+        "The plugin's help pages under Qt 6 need Qt 6 Help and qhelpgenerator (Debian: qt6-tools-dev and "
+        "qt6-documentation-tools, from Scripts/setup.sh)")
+    endif()
+    if(NOT TARGET LibXml2::LibXml2)
+      find_package(LibXml2 REQUIRED)
+    endif()
+    if(NOT TARGET Boost::boost)
+      find_package(Boost CONFIG REQUIRED)
+    endif()
+  endif()
   find_package(VTK REQUIRED COMPONENTS ${_li_vtk_components})
 else()
   find_package(VTK REQUIRED COMPONENTS ${_li_vtk_components})

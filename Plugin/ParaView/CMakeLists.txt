@@ -7,10 +7,11 @@
 # localillumination when it loads in a process with Python, so that the
 # proxies' client-side objects have their own classes in Python
 # (LocalIlluminationPythonImport.h).
+set(_li_plugin_sources)
 set(_li_plugin_python)
 if(LOCALILLUMINATION_WRAP_PYTHON)
+  list(APPEND _li_plugin_sources LocalIlluminationPythonImport.cxx LocalIlluminationPythonImport.h)
   set(_li_plugin_python
-    SOURCES LocalIlluminationPythonImport.cxx LocalIlluminationPythonImport.h
     INITIALIZERS LocalIlluminationImportPython
     EXTRA_INCLUDES LocalIlluminationPythonImport.h)
 endif()
@@ -21,23 +22,48 @@ set(_li_legacy_xml)
 if(ParaView_VERSION VERSION_LESS 5.12)
   set(_li_legacy_xml LocalIlluminationLegacy.xml)
 endif()
+set(_li_plugin_xmls
+  LocalIlluminationFilters.xml
+  LocalIlluminationIO.xml
+  LocalIlluminationLights.xml
+  LocalIlluminationRepresentations.xml
+  ${_li_legacy_xml})
+# The help pages of every proxy and property, from the XML's <Documentation>
+# (*Help*, and each filter's `?`). ParaView makes them under Qt 5 (5.11:
+# XML_DOCUMENTATION, with Qt 5's xmlpatterns and Help from Scripts/setup.sh);
+# under Qt 6 (5.13) it cannot, and Help/HelpPages.cmake makes the same pages
+# and registers them with the GUI's help engine. Either way the .qch is
+# paraview_help/LocalIllumination.qch (Testing/ParaView checks it).
+# (LOCALILLUMINATION_HELP_PAGES_FROM: CMakeLists.txt decides.)
+set(_li_plugin_help XML_DOCUMENTATION ON)
+if(LOCALILLUMINATION_HELP_PAGES_FROM STREQUAL "localillumination")
+  include(Help/HelpPages.cmake)
+  localillumination_help_pages(XMLS ${_li_plugin_xmls} INTERFACES _li_help_interfaces SOURCES _li_help_sources)
+  set(_li_plugin_help XML_DOCUMENTATION OFF UI_INTERFACES ${_li_help_interfaces})
+  list(APPEND _li_plugin_sources ${_li_help_sources})
+endif()
 paraview_add_plugin(LocalIllumination
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
   MODULES LocalIllumination::Filters LocalIllumination::IO LocalIllumination::ParaViewIO LocalIllumination::Rendering
     LocalIllumination::Representations
-  SERVER_MANAGER_XML
-    LocalIlluminationFilters.xml
-    LocalIlluminationIO.xml
-    LocalIlluminationLights.xml
-    LocalIlluminationRepresentations.xml
-    ${_li_legacy_xml}
+  SERVER_MANAGER_XML ${_li_plugin_xmls}
   PYTHON_MODULES localillumination.py
-  # ParaView's help pages of every proxy and property, from the XML's
-  # <Documentation> (needs Qt5 Help, from Scripts/setup.sh).
-  XML_DOCUMENTATION ON
+  SOURCES ${_li_plugin_sources}
+  ${_li_plugin_help}
   ${_li_plugin_python})
+if(LOCALILLUMINATION_HELP_PAGES_FROM STREQUAL "localillumination")
+  localillumination_help_pages_target()
+endif()
+# For Testing/ParaView's checks of the help pages.
+set(_li_absolute_xmls)
+foreach(_li_xml IN LISTS _li_plugin_xmls)
+  list(APPEND _li_absolute_xmls "${CMAKE_CURRENT_SOURCE_DIR}/${_li_xml}")
+endforeach()
+set(LOCALILLUMINATION_PLUGIN_XMLS "${_li_absolute_xmls}" CACHE INTERNAL "The plugin's server-manager XML files")
+set(LOCALILLUMINATION_HELP_QCH "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/LocalIllumination.qch" CACHE INTERNAL
+  "The plugin's compressed help file")
 if(LOCALILLUMINATION_WRAP_PYTHON)
   target_compile_definitions(LocalIllumination PRIVATE
     "LOCALILLUMINATION_PYTHON_RELATIVE_DIR=\"${LOCALILLUMINATION_PYTHON_FROM_PLUGIN}\"")

@@ -61,16 +61,34 @@ li_add_mpi_pvbatch_test(MPIPhongSurface TestMPIPhongSurface.py 1 2 4)
 # fandisk from LOCALILLUMINATION_REAL_MESHES, see Testing/Filters).
 li_add_mpi_pvbatch_test(MPISurfaceNormalsSeams TestMPISurfaceNormalsSeams.py 2 3 4)
 
+# The plugin's help pages: the .qch that ParaView (Qt 5: 5.11) or the
+# plugin's Help/HelpPages.py (Qt 6: 5.13) made, against the plugin's XML; where
+# ParaView made it, HelpPages.py's pages against ParaView's too.
+add_test(NAME ParaView.HelpPages
+  COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/TestHelpPages.py" --qch "${LOCALILLUMINATION_HELP_QCH}"
+    --pages-from ${LOCALILLUMINATION_HELP_PAGES_FROM} ${LOCALILLUMINATION_PLUGIN_XMLS})
+set_tests_properties(ParaView.HelpPages PROPERTIES LABELS paraview TIMEOUT 60)
+if(LOCALILLUMINATION_HELP_PAGES_FROM STREQUAL "paraview")
+  add_test(NAME ParaView.HelpPages.SameAsQt5
+    COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/TestHelpPages.py" --qch "${LOCALILLUMINATION_HELP_QCH}"
+      --same-as-qt5 "${PROJECT_SOURCE_DIR}/Plugin/ParaView/Help/HelpPages.py" ${LOCALILLUMINATION_PLUGIN_XMLS})
+  set_tests_properties(ParaView.HelpPages.SameAsQt5 PROPERTIES LABELS paraview TIMEOUT 60)
+endif()
+
 # The GUI smoke test: paraview --script=TestGuiSmoke.py --exit. The GUI exits 0
 # when an exception escapes the script, so the test passes only when the last
 # line is the script's "all checks passed". --dr: no user settings.
+# Its own TMPDIR, where the help engine's collection and the registered
+# .qch are looked for (LOCALILLUMINATION_HELP_PAGES_FROM).
 find_program(LOCALILLUMINATION_PARAVIEW NAMES paraview)
 if(LOCALILLUMINATION_PARAVIEW)
+  set(_li_gui_tmp "${PROJECT_BINARY_DIR}/Testing/Temporary/GuiSmoke")
+  file(MAKE_DIRECTORY "${_li_gui_tmp}")
   add_test(NAME ParaView.GuiSmoke
     COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_PARAVIEW} --dr
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestGuiSmoke.py" --exit)
   set_tests_properties(ParaView.GuiSmoke PROPERTIES
-    ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images"
+    ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images;LOCALILLUMINATION_HELP_PAGES_FROM=${LOCALILLUMINATION_HELP_PAGES_FROM};TMPDIR=${_li_gui_tmp}"
     FIXTURES_REQUIRED Xvfb
     PASS_REGULAR_EXPRESSION "(^|\n)all checks passed[\r\n]*$"
     LABELS "paraview;gui"

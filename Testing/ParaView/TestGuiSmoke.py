@@ -1,18 +1,21 @@
-# paraview --script=TestGuiSmoke.py --exit: the GUI loads the plugin, applies
-# Surface Normals to a sphere, shows it as a "Phong Surface" lit by a spot
-# light added through the Light Inspector's proxy (the view's AdditionalLights,
-# as AddLight and the inspector's "Add Light" do), saves a screenshot and
-# compares it with Data/Baselines/ParaView_GuiSmoke.png; a 5% tint and flipped
-# normals fail that comparison; then Data/Environments/city.exr becomes the
-# view's environment through the plugin's route (localillumination.
-# UseEnvironment, an OpenImageIOTexture) and its skybox is checked against
-# the EXR's texels. The GUI ignores an exception that escapes a
-# --script (and exits 0), so everything but the first lines runs under one
-# guard. The test passes only when the last line printed is "all checks
-# passed" (CTest's PASS_REGULAR_EXPRESSION); a failed check or an exception
-# prints something else and exits 1 (os._exit, through li_testing.finish).
+# paraview --script=TestGuiSmoke.py --exit: the GUI loads the plugin (under
+# Qt 6 its help pages are then registered with the GUI's help engine: li_help),
+# applies Surface Normals to a sphere, shows it as a "Phong Surface" lit by a
+# spot light added through the Light Inspector's proxy (the view's
+# AdditionalLights, as AddLight and the inspector's "Add Light" do), saves a
+# screenshot and compares it with Data/Baselines/ParaView_GuiSmoke.png; a 5%
+# tint and flipped normals fail that comparison; then
+# Data/Environments/city.exr becomes the view's environment through the
+# plugin's route (localillumination.UseEnvironment, an OpenImageIOTexture)
+# and its skybox is checked against the EXR's texels. The GUI ignores an
+# exception that escapes a --script (and exits 0), so everything but the
+# first lines runs under one guard. The test passes only when the last line
+# printed is "all checks passed" (CTest's PASS_REGULAR_EXPRESSION); a failed
+# check or an exception prints something else and exits 1 (os._exit, through
+# li_testing.finish).
 import os
 import sys
+import time
 import traceback
 
 # The GUI sends print() to its Python shell; CTest's log wants the terminal.
@@ -23,6 +26,7 @@ try:  # the GUI runs the script without __file__
     from li_testing import check, finish  # noqa: E402
     from paraview.simple import *  # noqa: E402,F401,F403
 
+    loaded = time.time()
     LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
     check("WeightedSurfaceNormals" in globals(), "the plugin's Weighted Surface Normals filter is defined after LoadPlugin")
     os.makedirs(li_testing.OUTPUT_DIR, exist_ok=True)
@@ -33,6 +37,18 @@ try:  # the GUI runs the script without __file__
     normals.UpdatePipeline()
     check(normals.GetDataInformation().GetNumberOfPoints() == 96 * 46 + 2,
           "Surface Normals keeps the sphere's %d points" % (96 * 46 + 2))
+
+    # The plugin's help pages in the GUI's help engine. Under Qt 6 the
+    # plugin registers them when it loads (Plugin/ParaView/Help); ParaView
+    # 5.11 (Qt 5) registers its own .qch of them when the help window first
+    # opens (pqPluginDocumentationBehavior), which a script cannot do, and
+    # ParaView.HelpPages checks that .qch.
+    import li_help  # noqa: E402
+    if os.environ.get("LOCALILLUMINATION_HELP_PAGES_FROM") == "localillumination":
+        li_help.check_registered_in_gui(check, os.environ["TMPDIR"], loaded, normals.GetXMLGroup(),
+                                        normals.GetXMLName(), normals.GetXMLLabel())
+    else:
+        print("help engine: ParaView (Qt 5) registers the plugin's help pages when Help opens; not checked here")
 
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = [300, 300]
