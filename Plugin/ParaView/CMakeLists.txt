@@ -55,6 +55,15 @@ paraview_add_plugin(LocalIllumination
   ${_li_plugin_python})
 if(LOCALILLUMINATION_HELP_PAGES_FROM STREQUAL "localillumination")
   localillumination_help_pages_target()
+else()
+  # ParaView 5.11's rules make the pages depend on the list of XML files, not
+  # on the files, and the .qch on the pages' target, not on the pages: after
+  # an XML change an incremental build would keep the old pages. Add the
+  # file-level dependencies.
+  set(_li_help_dir "${CMAKE_CURRENT_BINARY_DIR}/paraview_help")
+  add_custom_command(OUTPUT "${_li_help_dir}/LocalIllumination_doc.xslt" APPEND DEPENDS ${_li_plugin_xmls})
+  add_custom_command(OUTPUT "${_li_help_dir}/LocalIllumination.qch" APPEND
+    DEPENDS "${_li_help_dir}/LocalIllumination_doc.xslt")
 endif()
 # For Testing/ParaView's checks of the help pages.
 set(_li_absolute_xmls)
