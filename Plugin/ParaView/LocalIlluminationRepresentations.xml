@@ -38,10 +38,11 @@
         </EnumerationDomain>
         <Documentation>
           Where the colour is clamped to [0, 1] per channel. Automatic: in the shader while the view
-          draws into an 8-bit frame (where the clamp is what the frame does anyway), and not in the
-          shader while it draws into a floating-point frame, as with Tone Mapping or Use Ambient
-          Occlusion: those passes then see the model's unclamped colour, as they see ParaView's own
-          Surface's, and the frame is clamped where it becomes 8-bit. On: always in the shader (the
+          draws opaque geometry into an 8-bit frame (where the clamp is what the frame does anyway),
+          and not in the shader while it draws into a floating-point frame, as with Tone Mapping or
+          Use Ambient Occlusion, or draws translucent geometry (Opacity or Block Opacities below 1):
+          those passes and depth peeling then see the model's unclamped colour, as they see
+          ParaView's own Surface's, and the frame is clamped where it becomes 8-bit. On: always in the shader (the
           lecture's model; the passes then see values in [0, 1]). Off: never in the shader.
           Default: Automatic.
         </Documentation>

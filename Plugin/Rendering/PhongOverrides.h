@@ -80,6 +80,7 @@ struct PhongOverrides
       !actor->GetShaderProperty()->HasGeometryShaderCode();
     state.VtkColors = vtkColors;
     state.FloatTarget = DrawingIntoFloatTarget();
+    state.Translucent = actor->IsRenderingTranslucentPolygonalGeometry();
 
     std::string error, warning;
     const bool phongRebuild =

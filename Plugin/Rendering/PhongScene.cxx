@@ -56,10 +56,13 @@ PhongSignature PhongScene::Update(vtkRenderer* renderer,
   s.Model = settings->GetSpecularModel() == vtkPhongSettings::BLINN_PHONG
     ? li::SpecularModel::BlinnPhong
     : li::SpecularModel::Phong;
-  // Automatic: the clamp is what an 8-bit target does anyway; a float target
-  // (an HDR pass) gets the unclamped colour, as from VTK's own lighting.
+  // Automatic: the clamp is what an 8-bit target does anyway to an opaque
+  // fragment; a float target (an HDR pass) and a translucent fragment (which
+  // depth peeling multiplies by its opacity in the shader, before the 8-bit
+  // write) get the unclamped colour, as from VTK's own lighting.
   s.Clamp = settings->GetClamp() == vtkPhongSettings::CLAMP_ON ||
-    (settings->GetClamp() == vtkPhongSettings::CLAMP_AUTOMATIC && !state.FloatTarget);
+    (settings->GetClamp() == vtkPhongSettings::CLAMP_AUTOMATIC && !state.FloatTarget &&
+      !state.Translucent);
   s.VtkColors = state.VtkColors;
   s.HaveNormals = haveNormals;
   PhongSceneValues& v = this->Current;

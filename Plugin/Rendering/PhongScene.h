@@ -40,6 +40,7 @@ struct PhongPrimitiveState
   bool PerVertexPossible = false; ///< point normals and no geometry shader
   bool VtkColors = false;         ///< colours come per fragment from VTK (scalars, blocks)
   bool FloatTarget = false;       ///< the draw framebuffer's colour is floating point
+  bool Translucent = false;       ///< the actor's translucent pass (blended, depth peeling)
 };
 
 /// The values of one frame's scene, in view coordinates: the uniforms.

@@ -56,7 +56,7 @@ public:
   {
     CLAMP_OFF = 0,      ///< never clamp in the shader
     CLAMP_ON = 1,       ///< always clamp to [0, 1] in the shader (the lecture's model)
-    CLAMP_AUTOMATIC = 2 ///< clamp in the shader unless it draws into a float target
+    CLAMP_AUTOMATIC = 2 ///< clamp in the shader for opaque fragments into 8-bit targets
   };
 
   /// Copies every setting of `other` (nothing when null or this).
@@ -94,12 +94,14 @@ public:
   ///@{
   /**
    * Where the colour is clamped to [0, 1] per channel. CLAMP_AUTOMATIC
-   * (default): in the shader when it draws into an 8-bit (fixed-point)
-   * target, where the clamp is what the frame does anyway, and nowhere in
-   * the shader when it draws into a float target, as VTK's own lighting
-   * does: an HDR pass (vtkToneMappingPass, vtkSSAOPass, ParaView's tone
-   * mapping and ambient occlusion) then sees the model's unclamped colour,
-   * and the frame is clamped where it becomes 8-bit. CLAMP_ON: always in the
+   * (default): in the shader when it draws opaque geometry into an 8-bit
+   * (fixed-point) target, where the clamp is what the frame does anyway,
+   * and nowhere in the shader, as VTK's own lighting, when it draws into a
+   * float target or draws translucent geometry: an HDR pass
+   * (vtkToneMappingPass, vtkSSAOPass, ParaView's tone mapping and ambient
+   * occlusion) then sees the model's unclamped colour, depth peeling
+   * multiplies the unclamped colour by the opacity (as it does VTK's), and
+   * the frame is clamped where it becomes 8-bit. CLAMP_ON: always in the
    * shader (the lecture's model, the HDR pass sees values in [0, 1]).
    * CLAMP_OFF: never in the shader.
    */
