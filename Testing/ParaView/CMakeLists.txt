@@ -33,6 +33,13 @@ li_add_pvbatch_test(LightSpecularColor TestLightSpecularColor.py)
 # OpenDataFile on an EXR, and an EXR as the view's environment (the plugin's OpenImageIOTexture).
 li_add_pvbatch_test(EnvironmentTexture TestEnvironmentTexture.py)
 li_add_pvbatch_test(PhongSurfaceEnvironment TestPhongSurfaceEnvironment.py)
+# Issue #22: the Phong Surface under the view's and the representation's
+# features, against ParaView's Surface on VTK-exact scenes or the model.
+li_add_pvbatch_test(PhongSurfaceBlocks TestPhongSurfaceBlocks.py)
+li_add_pvbatch_test(PhongSurfaceBackfaces TestPhongSurfaceBackfaces.py)
+li_add_pvbatch_test(PhongSurfaceMirrorNoLight TestPhongSurfaceMirrorNoLight.py)
+li_add_pvbatch_test(PhongSurfaceHDRPasses TestPhongSurfaceHDRPasses.py)
+li_add_pvbatch_test(PhongSurfaceViewFeatures TestPhongSurfaceViewFeatures.py)
 
 # li_add_mpi_pvbatch_test(<name> <script> <ranks>...): mpiexec -np N pvbatch
 # <script> for each N, as ParaView.<name>.npN (label mpi). Skipped without mpiexec.

@@ -13,7 +13,6 @@
 #    ParaView 5.11): the reflection turns with it (against its own
 #    expectation), and no longer matches the default one.
 #  - Reflectivity 0: the sphere is black.
-import math
 import os
 import sys
 
@@ -33,18 +32,8 @@ os.makedirs(li_testing.OUTPUT_DIR, exist_ok=True)
 CITY = os.path.join(li_testing.SOURCE_DIR, "Data", "Environments", "city.exr")
 KR = 0.5
 SIZE = li_testing.SCREENSHOT_SIZE[0]  # square: the view and its screenshot
-# Measured on the fixture's Xvfb (Mesa llvmpipe) over the compared pixels
-# (rays within 0.95 of the sphere's radius from its centre): mean |error|
-# 1.45/255 and a largest channel bias (mean signed error) of 0.14/255, in the
-# default and the turned frame alike, the same at 512, 1024 and 1536 facets
-# around and with the lookup shifted by half a pixel worse (3.8/255 and up).
-# The residual sits on the EXR's sharp edges only (99th percentile 21/255):
-# the GPU's direction (float, the mesh's interpolated normals) lands a fraction
-# of a texel from the exact one there. So the checks are a mean of 2/255 and a
-# bias of 0.5/255 per channel; a 5% tint gives a bias of 3.0/255 and the
-# environment not turned a mean of 57/255: both fail (checked below).
-MAX_MEAN_ERROR = 2.0 / 255.0
-MAX_BIAS = 0.5 / 255.0
+MAX_MEAN_ERROR = li_environment.MIRROR_MAX_MEAN_ERROR  # the measurements: li_environment.py
+MAX_BIAS = li_environment.MIRROR_MAX_BIAS
 
 reader = OpenDataFile(CITY)
 texels = li_environment.image_array(servermanager.Fetch(reader))
@@ -70,43 +59,8 @@ view.CameraViewAngle = 30.0
 
 
 def expected(up, right):
-    """(colours, mask): min(1, kr E(r_v)) of the exact unit sphere per pixel,
-    and the pixels whose ray hits it well inside the silhouette."""
-    rays = li_environment.view_rays(view, SIZE, SIZE)
-    eye = numpy.array(view.CameraPosition, dtype=numpy.float64)
-    b = numpy.einsum("ijk,k->ij", rays, eye)
-    c = eye.dot(eye) - 1.0
-    disc = b * b - c
-    inside = disc > (1.0 - 0.95**2)  # the ray passes the centre closer than 0.95
-    t = -b - numpy.sqrt(numpy.maximum(disc, 0.0))
-    n = eye[None, None, :] + t[..., None] * rays
-    v = -rays
-    r = 2.0 * numpy.sum(n * v, axis=2)[..., None] * n - v
-    up = numpy.array(up, dtype=numpy.float64)
-    up /= numpy.linalg.norm(up)
-    right = numpy.array(right, dtype=numpy.float64)
-    right -= right.dot(up) * up
-    right /= numpy.linalg.norm(right)
-    front = numpy.cross(right, up)
-    e = numpy.stack([r.dot(front), r.dot(up), r.dot(right)], axis=2)
-    e /= numpy.linalg.norm(e, axis=2)[..., None]
-    rows, columns, _ = texels.shape
-    u = 0.5 * numpy.arctan2(e[..., 0], e[..., 2]) / math.pi + 0.5
-    w = numpy.arctan2(e[..., 1], numpy.hypot(e[..., 0], e[..., 2])) / math.pi + 0.5
-    x = u * columns - 0.5
-    y = numpy.clip(w * rows - 0.5, 0.0, rows - 1.0)
-    i0 = numpy.floor(x)
-    j0 = numpy.floor(y)
-    fx = (x - i0)[..., None]
-    fy = (y - j0)[..., None]
-    i0 = i0.astype(int) % columns
-    i1 = (i0 + 1) % columns
-    j0 = j0.astype(int)
-    j1 = numpy.minimum(j0 + 1, rows - 1)
-    bottom = texels[j0, i0] + (texels[j0, i1] - texels[j0, i0]) * fx
-    top = texels[j1, i0] + (texels[j1, i1] - texels[j1, i0]) * fx
-    colour = numpy.clip(KR * (bottom + (top - bottom) * fy), 0.0, 1.0)
-    return colour, inside
+    """(colours, mask) of the mirror sphere in the frame (up, right)."""
+    return li_environment.mirror_sphere(view, SIZE, texels, KR, up, right)
 
 
 def errors(stem, reference):

@@ -44,15 +44,21 @@ def image_array(image):
     return values.reshape(height, width, -1)[:, :, :3]
 
 
-def view_rays(view, width, height):
-    """Unit world directions through the pixel centres of a width x height
-    render of view's camera (rows bottom first, as read_png returns them)."""
+def camera_frame(view):
+    """(position, forward, right, up) of view's camera: unit vectors, up made
+    orthogonal to the view direction."""
     position = numpy.array(view.CameraPosition, dtype=numpy.float64)
     forward = numpy.array(view.CameraFocalPoint, dtype=numpy.float64) - position
     forward /= numpy.linalg.norm(forward)
     right = numpy.cross(forward, numpy.array(view.CameraViewUp, dtype=numpy.float64))
     right /= numpy.linalg.norm(right)
-    up = numpy.cross(right, forward)
+    return position, forward, right, numpy.cross(right, forward)
+
+
+def view_rays(view, width, height):
+    """Unit world directions through the pixel centres of a width x height
+    render of view's camera (rows bottom first, as read_png returns them)."""
+    _, forward, right, up = camera_frame(view)
     half = math.tan(math.radians(view.CameraViewAngle) / 2.0)
     x = (2.0 * (numpy.arange(width) + 0.5) / width - 1.0) * half * width / height
     y = (2.0 * (numpy.arange(height) + 0.5) / height - 1.0) * half
@@ -136,3 +142,62 @@ def look(view, direction, up=(0.0, 1.0, 0.0), angle=60.0):
     view.CameraFocalPoint = list(direction)
     view.CameraViewUp = list(up)
     view.CameraViewAngle = angle
+
+
+# The mirror sphere (mirror_sphere) against the Phong Surface of
+# TestPhongSurfaceEnvironment.py (city.exr, kr 0.5, 300 x 300).
+# Measured on the fixture's Xvfb (Mesa llvmpipe) over the compared pixels
+# (rays within 0.95 of the sphere's radius from its centre): mean |error|
+# 1.45/255 and a largest channel bias (mean signed error) of 0.14/255, in the
+# default and the turned frame alike, the same at 512, 1024 and 1536 facets
+# around and with the lookup shifted by half a pixel worse (3.8/255 and up).
+# The residual sits on the EXR's sharp edges only (99th percentile 21/255):
+# the GPU's direction (float, the mesh's interpolated normals) lands a fraction
+# of a texel from the exact one there. So the checks are a mean of 2/255 and a
+# bias of 0.5/255 per channel; a 5% tint gives a bias of 3.0/255 and the
+# environment not turned a mean of 57/255: both fail (checked there).
+MIRROR_MAX_MEAN_ERROR = 2.0 / 255.0
+MIRROR_MAX_BIAS = 0.5 / 255.0
+
+
+def mirror_sphere(view, size, texels, kr, up=(0.0, 1.0, 0.0), right=(1.0, 0.0, 0.0)):
+    """(colours, mask): min(1, kr E(r_v)) of the exact unit sphere at the
+    origin per pixel of a size x size render of view, E the bilinear lookup of
+    texels (linear, longitude wrapped, latitude clamped) in the frame of up
+    and right, r_v the view reflection along the pixel's ray; and the pixels
+    whose ray passes the centre closer than 0.95."""
+    rays = view_rays(view, size, size)
+    eye = numpy.array(view.CameraPosition, dtype=numpy.float64)
+    b = numpy.einsum("ijk,k->ij", rays, eye)
+    c = eye.dot(eye) - 1.0
+    disc = b * b - c
+    inside = disc > (1.0 - 0.95**2)  # the ray passes the centre closer than 0.95
+    t = -b - numpy.sqrt(numpy.maximum(disc, 0.0))
+    n = eye[None, None, :] + t[..., None] * rays
+    v = -rays
+    r = 2.0 * numpy.sum(n * v, axis=2)[..., None] * n - v
+    up = numpy.array(up, dtype=numpy.float64)
+    up /= numpy.linalg.norm(up)
+    right = numpy.array(right, dtype=numpy.float64)
+    right -= right.dot(up) * up
+    right /= numpy.linalg.norm(right)
+    front = numpy.cross(right, up)
+    e = numpy.stack([r.dot(front), r.dot(up), r.dot(right)], axis=2)
+    e /= numpy.linalg.norm(e, axis=2)[..., None]
+    rows, columns, _ = texels.shape
+    u = 0.5 * numpy.arctan2(e[..., 0], e[..., 2]) / math.pi + 0.5
+    w = numpy.arctan2(e[..., 1], numpy.hypot(e[..., 0], e[..., 2])) / math.pi + 0.5
+    x = u * columns - 0.5
+    y = numpy.clip(w * rows - 0.5, 0.0, rows - 1.0)
+    i0 = numpy.floor(x)
+    j0 = numpy.floor(y)
+    fx = (x - i0)[..., None]
+    fy = (y - j0)[..., None]
+    i0 = i0.astype(int) % columns
+    i1 = (i0 + 1) % columns
+    j0 = j0.astype(int)
+    j1 = numpy.minimum(j0 + 1, rows - 1)
+    bottom = texels[j0, i0] + (texels[j0, i1] - texels[j0, i0]) * fx
+    top = texels[j1, i0] + (texels[j1, i1] - texels[j1, i0]) * fx
+    colour = numpy.clip(kr * (bottom + (top - bottom) * fy), 0.0, 1.0)
+    return colour, inside
