@@ -68,6 +68,35 @@ li_add_mpi_pvbatch_test(MPIPhongSurface TestMPIPhongSurface.py 1 2 4)
 # fandisk from LOCALILLUMINATION_REAL_MESHES, see Testing/Filters).
 li_add_mpi_pvbatch_test(MPISurfaceNormalsSeams TestMPISurfaceNormalsSeams.py 2 3 4)
 
+# Client-server: pvpython starts `mpiexec -np 2 pvserver` on a free port under
+# the fixture's display, connects, and compares the server's render with its
+# builtin one (TestPhongSurfaceClientServer.py). `file`: one file piece read on
+# rank 0. `source`: ParaView's Sphere source, one piece per rank: BLOCKED on the
+# Sphere pieces' seam normals (the Surface Normals issue), a strict expected
+# failure: CTest passes while the one failing check is the 1/255 bound and
+# every differing pixel lies on the seam (the script then prints "EXPECTED
+# FAILURE"); any other failure, a crash, or the bound holding fails it. Once the
+# seams are fixed, drop the PASS_REGULAR_EXPRESSION.
+find_program(LOCALILLUMINATION_PVSERVER NAMES pvserver)
+if(LOCALILLUMINATION_MPIEXEC AND LOCALILLUMINATION_PVSERVER)
+  foreach(_li_mode IN ITEMS file source)
+    set(_li_name ParaView.PhongSurfaceClientServer.${_li_mode})
+    add_test(NAME ${_li_name}
+      COMMAND ${LI_WITH_DISPLAY} ${LOCALILLUMINATION_PVPYTHON} --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestPhongSurfaceClientServer.py" ${_li_mode})
+    set_tests_properties(${_li_name} PROPERTIES
+      ENVIRONMENT "LOCALILLUMINATION_PLUGIN=${_li_plugin};LOCALILLUMINATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCALILLUMINATION_OUTPUT_DIR=${PROJECT_BINARY_DIR}/Testing/Images;LOCALILLUMINATION_MPIEXEC=${LOCALILLUMINATION_MPIEXEC};LOCALILLUMINATION_PVSERVER=${LOCALILLUMINATION_PVSERVER}"
+      FIXTURES_REQUIRED Xvfb
+      LABELS "paraview;mpi;client-server"
+      PROCESSORS 2
+      TIMEOUT 300)
+  endforeach()
+  set_tests_properties(ParaView.PhongSurfaceClientServer.source PROPERTIES
+    PASS_REGULAR_EXPRESSION "EXPECTED FAILURE: the Sphere source's seam normals")
+else()
+  li_tests_left_out("mpiexec or pvserver not found: ParaView.PhongSurfaceClientServer skipped")
+endif()
+
 # The GUI smoke test: paraview --script=TestGuiSmoke.py --exit. The GUI exits 0
 # when an exception escapes the script, so the test passes only when the last
 # line is the script's "all checks passed". --dr: no user settings.
