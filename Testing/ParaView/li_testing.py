@@ -56,10 +56,23 @@ def two_light_view():
     return view, distant, spot
 
 
+def flush():
+    """Flushes what the script printed, before an os._exit. ParaView 5.13's
+    pvbatch and pvpython hand Python's output (sys.stdout is a
+    vtkPythonStdStreamCaptureHelper) to VTK's output window, which writes it
+    into the C library's stdout; os._exit does not flush that buffer, so
+    under CTest (stdout a pipe) all of it was lost. 5.11 writes through."""
+    import ctypes
+
+    sys.stdout.flush()
+    sys.stderr.flush()
+    ctypes.CDLL(None).fflush(None)
+
+
 def finish():
     """Ends pvbatch with the test's status (os._exit: pvbatch crashes on sys.exit with live views)."""
     print("%d checks failed" % len(failures) if failures else "all checks passed")
-    sys.stdout.flush()
+    flush()
     os._exit(1 if failures else 0)
 
 
