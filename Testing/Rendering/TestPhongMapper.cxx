@@ -388,6 +388,40 @@ TEST(PhongMapper, ClampSaturates)
   ExpectBaseline(s, "Clamp");
 }
 
+TEST(PhongMapper, AutomaticClampLeavesTranslucentColourUnclamped)
+{
+  // A translucent sphere under depth peeling, whose shader multiplies the
+  // colour by the opacity before the 8-bit write: VTK's colour (up to 1.8
+  // here, a VTK-exact scene) arrives there unclamped, and so must the
+  // model's with CLAMP_AUTOMATIC; CLAMP_ON clamps first, darker at the
+  // highlight.
+  Scene s = DistantScene();
+  s.color[0] = s.color[1] = s.color[2] = 1.0;
+  s.ambient = 0;
+  s.diffuse = 1;
+  s.specular = 0.8;
+  auto render = [&s](bool stock, int clamp)
+  {
+    Scene t = s;
+    t.stock = stock;
+    Rig rig(t);
+    if (!stock)
+    {
+      rig.phong->GetSettings()->SetClamp(clamp);
+    }
+    rig.actor->GetProperty()->SetOpacity(0.3);
+    rig.renderer->SetUseDepthPeeling(1);
+    return rig.Render();
+  };
+  const OIIO::ImageBuf vtk = render(true, 0);
+  const li::testing::ImageComparison automatic =
+    li::testing::CompareImages(render(false, vtkPhongSettings::CLAMP_AUTOMATIC), vtk);
+  EXPECT_LE(automatic.maxError, 1.0 / 255 + 1e-6) << "automatic: " << automatic.message;
+  const li::testing::ImageComparison on =
+    li::testing::CompareImages(render(false, vtkPhongSettings::CLAMP_ON), vtk);
+  EXPECT_GT(on.maxError, 10.0 / 255) << "clamp on: " << on.message;
+}
+
 TEST(PhongMapper, BlinnPhongDiffersFromPhong)
 {
   Scene s = DistantScene();
