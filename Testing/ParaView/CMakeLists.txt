@@ -72,11 +72,10 @@ li_add_mpi_pvbatch_test(MPISurfaceNormalsSeams TestMPISurfaceNormalsSeams.py 2 3
 # the fixture's display, connects, and compares the server's render with its
 # builtin one (TestPhongSurfaceClientServer.py). `file`: one file piece read on
 # rank 0. `source`: ParaView's Sphere source, one piece per rank: BLOCKED on the
-# Sphere pieces' seam normals (the Surface Normals issue), a strict expected
-# failure: CTest passes while the one failing check is the 1/255 bound and
-# every differing pixel lies on the seam (the script then prints "EXPECTED
-# FAILURE"); any other failure, a crash, or the bound holding fails it. Once the
-# seams are fixed, drop the PASS_REGULAR_EXPRESSION.
+# Sphere pieces' seam normals (the Surface Normals issue). While the one failing
+# check is its 1/255 bound, on seam pixels only, the script prints "BLOCKED"
+# and exits 77, which CTest reports as Skipped; any other failure or a crash
+# fails it, and once the seams are fixed it passes.
 find_program(LOCALILLUMINATION_PVSERVER NAMES pvserver)
 if(LOCALILLUMINATION_MPIEXEC AND LOCALILLUMINATION_PVSERVER)
   foreach(_li_mode IN ITEMS file source)
@@ -91,8 +90,7 @@ if(LOCALILLUMINATION_MPIEXEC AND LOCALILLUMINATION_PVSERVER)
       PROCESSORS 2
       TIMEOUT 300)
   endforeach()
-  set_tests_properties(ParaView.PhongSurfaceClientServer.source PROPERTIES
-    PASS_REGULAR_EXPRESSION "EXPECTED FAILURE: the Sphere source's seam normals")
+  set_tests_properties(ParaView.PhongSurfaceClientServer.source PROPERTIES SKIP_RETURN_CODE 77)
 else()
   li_tests_left_out("mpiexec or pvserver not found: ParaView.PhongSurfaceClientServer skipped")
 endif()

@@ -157,7 +157,8 @@ for kr in (0.25, 1.0):
     for where, mask, bound in (("opaque block", inside[0], MAX_MIRROR), ("translucent block", inside[1],
                                MAX_MIRROR_TRANSLUCENT), ("background", outside, MAX_MIRROR)):
         d = li_views.difference(phong, expected, mask)
-        print("  %s: %d pixels, max %.2f/255 (bound %.0f/255)" % (where, int(numpy.count_nonzero(mask)), d, bound))
+        print("  %s: %d pixels, max %.2f/255 (bound %.1f/255)"
+              % (where, int(numpy.count_nonzero(mask)), d, bound))
         check(d <= bound + 1e-6, "mirror kr %g, %s: Phong differs from Surface + alpha kr E0 by %.2f/255"
               % (kr, where, d))
     if kr == 1.0:

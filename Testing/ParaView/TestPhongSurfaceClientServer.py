@@ -18,7 +18,8 @@
 #           Normals issue (the pieces' copies of a seam meridian differ in
 #           their last bits, so the seam exchange does not match them). The
 #           bound is the one that must hold once that is fixed: 1/255.
-#           BLOCKED on that fix: see Testing/ParaView/CMakeLists.txt.
+#           BLOCKED on that fix: exit code 77 (CTest: Skipped) while it is the
+#           only failure, see the end of this script.
 import os
 import signal
 import socket
@@ -177,11 +178,14 @@ print("source: %d of the %d pixels over 1/255 lie within half a facet of the the
 check(off_seam == 0, "source: %d pixels off the pieces' seam differ from the builtin image" % off_seam)
 bound_holds = check(d <= MAX_DIFFERENCE + 1e-6, "source: the server's image differs from the builtin one by "
                     "%.0f/255 on %d pixels" % (d, count))
-# A strict expected failure (Testing/ParaView/CMakeLists.txt): while the
-# seam normals are not fixed, this line is what CTest passes on; any other
-# failed check, a crash, or the bound holding (the fix has landed: remove the
-# expectation) fails the test.
+# Blocked, not passed: while the seam normals are not fixed, the bound fails
+# on the seam pixels alone, and the script exits with 77, which CTest reports
+# as "Skipped" (SKIP_RETURN_CODE, Testing/ParaView/CMakeLists.txt). Any other
+# failed check or a crash fails the test; once the seams are fixed the bound
+# holds and the test passes.
 if not bound_holds and len(li_testing.failures) == 1:
-    print("EXPECTED FAILURE: the Sphere source's seam normals under MPI, %.0f/255 on %d seam pixels "
-          "(blocked on the Surface Normals fix; the bound stays 1/255)" % (d, count))
+    print("BLOCKED: the Sphere source's seam normals under MPI, %.0f/255 on %d seam pixels (the Surface Normals "
+          "fix; the bound stays 1/255): reported as skipped" % (d, count))
+    li_testing.flush()
+    os._exit(77)
 finish()

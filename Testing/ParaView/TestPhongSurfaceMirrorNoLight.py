@@ -8,8 +8,8 @@
 #    the sphere is drawn over the white background; per fragment and per
 #    vertex;
 #  - Data/Environments/city.exr (UseEnvironment): per pixel against the
-#    exact sphere's reflection (li_environment.mirror_sphere), within the
-#    bounds the lit mirror is held to (TestPhongSurfaceEnvironment.py).
+#    exact sphere's reflection (li_environment.mirror_sphere): mean, max
+#    and per-channel bias (bounds below).
 import os
 import sys
 
@@ -66,18 +66,26 @@ reader = OpenDataFile(CITY)
 texels = li_environment.image_array(servermanager.Fetch(reader))
 Delete(reader)
 KR = 0.5
+# Bounds, FXAA off (li_views.make_view), measured: mean 0.34/255 and 99th
+# percentile 0.53/255 (the 8-bit rounding), max 2.08/255 on the EXR's
+# sharpest texel steps (the GPU's float direction, from the mesh's
+# interpolated normals, moves the bilinear weights a little), bias 0.001/255.
+MAX_MEAN = 0.5 / 255.0
+MAX_ERROR = 3.0 / 255.0
+MAX_BIAS = 0.2 / 255.0
 display.Reflectivity = [KR, KR, KR]
 localillumination.UseEnvironment(CITY, view)
 colour, compared = li_environment.mirror_sphere(view, SIZE, texels, KR)
 image = li_views.shot(view, "PhongSurfaceMirrorNoLight_city")
 signed = (image - colour)[compared]
-mean = numpy.abs(signed).max(axis=1).mean()
+error = numpy.abs(signed).max(axis=1)
 bias = numpy.abs(signed.mean(axis=0)).max()
-print("city.exr, kr %g, no light: %d pixels against the model: mean %.3f/255, bias %.3f/255 (bounds %.1f, %.1f)"
-      % (KR, int(numpy.count_nonzero(compared)), mean * 255, bias * 255,
-         li_environment.MIRROR_MAX_MEAN_ERROR * 255, li_environment.MIRROR_MAX_BIAS * 255))
-check(mean <= li_environment.MIRROR_MAX_MEAN_ERROR, "city.exr, no light: mean error %.2f/255" % (mean * 255))
-check(bias <= li_environment.MIRROR_MAX_BIAS, "city.exr, no light: a channel's bias %.2f/255" % (bias * 255))
+print("city.exr, kr %g, no light: %d pixels against the model: mean %.3f/255, max %.2f/255, bias %.3f/255 "
+      "(bounds: mean %.1f, max %.1f, bias %.1f)" % (KR, error.size, error.mean() * 255, error.max() * 255, bias * 255,
+                                                   MAX_MEAN * 255, MAX_ERROR * 255, MAX_BIAS * 255))
+check(error.mean() <= MAX_MEAN, "city.exr, no light: mean error %.2f/255" % (error.mean() * 255))
+check(error.max() <= MAX_ERROR, "city.exr, no light: max error %.2f/255" % (error.max() * 255))
+check(bias <= MAX_BIAS, "city.exr, no light: a channel's bias %.2f/255" % (bias * 255))
 
 del view
 finish()

@@ -51,9 +51,8 @@ view.CameraParallelProjection = 1
 view.CameraParallelScale = 1.2
 origins, rays = li_views.parallel_rays(view, SIZE, SIZE)
 near, _, closest = li_views.sphere_hits(origins, rays, [0.0, 0.0, 0.0], 1.0)
-points, normals, eye = li_views.unit_sphere_normals(origins, rays, [0.0, 0.0, 0.0], 1.0, near)
-light = dict(LIGHT)
-model = numpy.clip(li_views.phong_colour(normals, points, eye, light, [KD] * 3, [KS] * 3, SHININESS), 0.0, 1.0)
+normals, eye = li_views.unit_sphere_normals(origins, rays, [0.0, 0.0, 0.0], 1.0, near)
+model = numpy.clip(li_views.phong_colour(normals, eye, LIGHT, [KD] * 3, [KS] * 3, SHININESS), 0.0, 1.0)
 compared = closest < 0.95
 results = {}
 for representation in ("Phong Surface", "Surface"):

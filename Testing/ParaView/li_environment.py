@@ -151,11 +151,14 @@ def look(view, direction, up=(0.0, 1.0, 0.0), angle=60.0):
 # 1.45/255 and a largest channel bias (mean signed error) of 0.14/255, in the
 # default and the turned frame alike, the same at 512, 1024 and 1536 facets
 # around and with the lookup shifted by half a pixel worse (3.8/255 and up).
-# The residual sits on the EXR's sharp edges only (99th percentile 21/255):
-# the GPU's direction (float, the mesh's interpolated normals) lands a fraction
-# of a texel from the exact one there. So the checks are a mean of 2/255 and a
-# bias of 0.5/255 per channel; a 5% tint gives a bias of 3.0/255 and the
-# environment not turned a mean of 57/255: both fail (checked there).
+# The residual sits on the EXR's sharp edges only (99th percentile 21/255).
+# That test runs with pvbatch's default Use FXAA on, and the residual is
+# FXAA's blend across those edges: with FXAA off the same renders give mean
+# 0.34/255 and 99th percentile 0.53/255 (measured for issue #22;
+# TestPhongSurfaceMirrorNoLight.py holds its renders, FXAA off, to that).
+# So the checks are a mean of 2/255 and a bias of 0.5/255 per channel; a 5%
+# tint gives a bias of 3.0/255 and the environment not turned a mean of
+# 57/255: both fail (checked there).
 MIRROR_MAX_MEAN_ERROR = 2.0 / 255.0
 MIRROR_MAX_BIAS = 0.5 / 255.0
 

@@ -125,12 +125,12 @@ def sphere_hits(origins, directions, center, radius):
     return -b - root, -b + root, closest
 
 
-def phong_colour(normals, points, eye_dirs, light, kd, ks, shininess):
+def phong_colour(normals, eye_dirs, light, kd, ks, shininess):
     """The model (no ambient) per pixel for one distant light in scene
     coordinates: kd Ld max(0, n.l) + ks Ls max(0, r.v)^alpha, r = 2(n.l)n - l,
     the light's colour Ld = Ls (intensity x colour) on both terms, as VTK has
-    them; v points from the surface to the eye. Unclamped."""
-    to_light = numpy.asarray(light["position"], dtype=numpy.float64) - numpy.asarray(light["focal"], dtype=numpy.float64)
+    them; v (eye_dirs) points from the surface to the eye. Unclamped."""
+    to_light = numpy.subtract(light["position"], light["focal"]).astype(numpy.float64)
     to_light /= numpy.linalg.norm(to_light)
     colour = numpy.asarray(light["color"], dtype=numpy.float64) * light["intensity"]
     ndotl = numpy.einsum("ijk,k->ij", normals, to_light)
@@ -138,7 +138,8 @@ def phong_colour(normals, points, eye_dirs, light, kd, ks, shininess):
     r = 2.0 * ndotl[..., None] * normals - to_light[None, None, :]
     rdotv = numpy.maximum(numpy.sum(r * eye_dirs, axis=2), 0.0)
     specular = numpy.where(ndotl > 0.0, rdotv ** shininess, 0.0)
-    return (diffuse[..., None] * numpy.asarray(kd)[None, None, :] + specular[..., None] * numpy.asarray(ks)[None, None, :]) * colour
+    return (diffuse[..., None] * numpy.asarray(kd, dtype=numpy.float64)
+            + specular[..., None] * numpy.asarray(ks, dtype=numpy.float64)) * colour
 
 
 def write_constant_png(stem, value, size=(64, 32)):
@@ -173,8 +174,7 @@ def srgb_to_linear(c):
 
 
 def unit_sphere_normals(origins, directions, center, radius, near):
-    """(points, normals, eye directions) of the near hits along the rays."""
+    """(normals, eye directions) at the near hits along the rays."""
     points = origins + near[..., None] * directions
     normals = (points - numpy.asarray(center, dtype=numpy.float64)[None, None, :]) / radius
-    return points, normals, -directions
-
+    return normals, -directions
