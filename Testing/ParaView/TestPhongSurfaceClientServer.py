@@ -15,9 +15,9 @@
 #           normals; what is compared is the client-server rendering path.
 #   source  ParaView's Sphere source itself: under MPI it makes one piece per
 #           rank, and the normals at the pieces' seams are the Surface
-#           Normals issue (the pieces' copies of a seam meridian differ in
-#           their last bits, so the seam exchange does not match them). The
-#           bound is the one that must hold once that is fixed: 1/255.
+#           Normals issue (the pieces' copies of the theta = 0 meridian
+#           differ in their last bits, sin 2 pi != 0). The bound is the one
+#           that must hold once that is fixed: 1/255.
 #           BLOCKED on that fix: exit code 77 (CTest: Skipped) while it is the
 #           only failure, see the end of this script.
 import os
@@ -98,6 +98,12 @@ def free_port():
         return s.getsockname()[1]
 
 
+def listening(log_path):
+    """Whether the server's log says it accepts connections."""
+    with open(log_path) as text:
+        return "Accepting connection" in text.read()
+
+
 def stop(server):
     """Waits briefly for the server to exit, then ends its process group (the
     mpiexec this script started; pvserver 5.11 does not always exit when the
@@ -127,7 +133,7 @@ server = subprocess.Popen([MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-
                           start_new_session=True)
 # Connect once the server says it listens (its log's "Accepting connection").
 deadline = time.time() + CONNECT_TIMEOUT
-while time.time() < deadline and server.poll() is None and "Accepting connection" not in open(log_path).read():
+while time.time() < deadline and server.poll() is None and not listening(log_path):
     time.sleep(0.2)
 started = time.time()
 connection = Connect("localhost", port) if server.poll() is None else None
