@@ -1,7 +1,6 @@
 """Helpers for the pvbatch tests: checks that count failures, and the image
 comparison of Testing/Support/ImageCompare.h (same thresholds, same
 LI_REGENERATE_BASELINES switch) for screenshots saved by ParaView."""
-import io
 import os
 import sys
 
@@ -9,17 +8,6 @@ import numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-def print_to_the_process_stdout():
-    """ParaView 5.13's pvbatch hands Python's stdout to VTK's output window,
-    whose buffer the os._exit of finish() drops with every message: print
-    straight to the process's stdout (line-buffered) where stdout is not a file."""
-    try:
-        sys.stdout.fileno()
-    except (AttributeError, OSError, io.UnsupportedOperation):
-        sys.stdout = open(1, "w", buffering=1, closefd=False)
-
-
-print_to_the_process_stdout()
 SOURCE_DIR = os.environ["LOCALILLUMINATION_SOURCE_DIR"]
 OUTPUT_DIR = os.environ.get("LOCALILLUMINATION_OUTPUT_DIR", os.getcwd())
 FAIL_DIFFERENCE = 2.0 / 255.0
@@ -68,10 +56,23 @@ def two_light_view():
     return view, distant, spot
 
 
+def flush():
+    """Flushes what the script printed, before an os._exit. ParaView 5.13's
+    pvbatch and pvpython hand Python's output (sys.stdout is a
+    vtkPythonStdStreamCaptureHelper) to VTK's output window, which writes it
+    into the C library's stdout; os._exit does not flush that buffer, so
+    under CTest (stdout a pipe) all of it was lost. 5.11 writes through."""
+    import ctypes
+
+    sys.stdout.flush()
+    sys.stderr.flush()
+    ctypes.CDLL(None).fflush(None)
+
+
 def finish():
     """Ends pvbatch with the test's status (os._exit: pvbatch crashes on sys.exit with live views)."""
     print("%d checks failed" % len(failures) if failures else "all checks passed")
-    sys.stdout.flush()
+    flush()
     os._exit(1 if failures else 0)
 
 
