@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhongSurfaceRepresentation.h"
 
-#include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePhongMapper.h"
 #include "vtkObjectFactory.h"
 #include "vtkPhongSettings.h"
@@ -12,22 +11,12 @@ namespace
 {
 /**
  * A Phong mapper in place of `mapper` (one of the superclass's composite
- * mappers, which is deleted), keeping its block attributes: ParaView 5.11's
- * vtkGeometryRepresentation gives them to its mappers in its constructor,
- * and applies Block Colors, Opacities and visibility through them.
+ * mappers, which is deleted). Its block attributes (Block Colors, Opacities,
+ * visibility) come from SetupDefaults, as the superclass's mappers' do.
  */
 vtkCompositePhongMapper* ReplaceMapper(vtkMapper* mapper)
 {
   auto* phong = vtkCompositePhongMapper::New();
-  if (auto* composite = vtkCompositePhongMapper::Superclass::SafeDownCast(mapper))
-  {
-    phong->SetCompositeDataDisplayAttributes(composite->GetCompositeDataDisplayAttributes());
-  }
-  if (!phong->GetCompositeDataDisplayAttributes())
-  {
-    vtkNew<vtkCompositeDataDisplayAttributes> attributes;
-    phong->SetCompositeDataDisplayAttributes(attributes);
-  }
   // As vtkGeometryRepresentation sets on its own mappers, for selection.
   phong->SetProcessIdArrayName("vtkProcessId");
   phong->SetCompositeIdArrayName("vtkCompositeIndex");
@@ -48,8 +37,7 @@ vtkPhongSurfaceRepresentation::vtkPhongSurfaceRepresentation()
   this->LODBackfaceMapper = ReplaceMapper(this->LODBackfaceMapper);
   this->SetPhongSettings(this->PhongSettings);
   this->SetArrayIdNames(nullptr, nullptr); // point and cell id arrays: the defaults
-  // Connects the new mappers to the actors (and, in ParaView 5.13, gives
-  // them fresh block attributes, as to its own).
+  // Connects the new mappers to the actors and gives them block attributes.
   this->SetupDefaults();
 }
 
