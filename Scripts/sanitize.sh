@@ -11,7 +11,7 @@ build=${1:-"$here/build-sanitize"}
 "$here/Scripts/cgal-meshes.sh" "$build/_deps/cgal-meshes"
 # -O1 -g1: the optimization the sanitizers' documentation suggests, and line
 # tables only, enough for symbolized reports. The longest unit to compile,
-# li/SurfaceNormals.cxx, takes 88 s instead of 183 s at RelWithDebInfo's
+# li/PointNormals.cxx, takes 88 s instead of 183 s at RelWithDebInfo's
 # -O2 -g (on a 2-core machine).
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCALILLUMINATION_SANITIZE=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \

@@ -33,7 +33,7 @@
 #include "li/Orientation.h"
 #include "li/Parallel.h"
 #include "li/SharpEdges.h"
-#include "li/SurfaceNormals.h"
+#include "li/PointNormals.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -5,7 +5,7 @@
  *          splitting along sharp edges, consistent and outward orientation
  *
  * vtkSurfaceNormals is a replacement for vtkPolyDataNormals built on the
- * VTK-free core (li::FaceNormals, li::PointNormals in li/SurfaceNormals.h;
+ * VTK-free core (li::FaceNormals, li::PointNormals in li/PointNormals.h;
  * the edge structure li::PolygonTopology in li/MeshTopology.h;
  * li::IsConsistentlyOriented, li::OrientConsistently, li::AutoOrient in
  * li/Orientation.h; li::SplitSharpEdges in li/SharpEdges.h). A point normal is the weighted sum of

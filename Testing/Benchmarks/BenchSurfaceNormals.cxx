@@ -24,7 +24,7 @@
 #include "BenchVtkMesh.h"
 
 #include "li/MeshTopology.h"
-#include "li/SurfaceNormals.h"
+#include "li/PointNormals.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"

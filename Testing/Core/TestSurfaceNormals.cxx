@@ -2,7 +2,7 @@
 // Face and point normals: accuracy against analytic normals on sphere meshes,
 // a stress corpus of degenerate input, determinism across thread counts, and
 // exact statistics.
-#include "li/SurfaceNormals.h"
+#include "li/PointNormals.h"
 
 #include "li/Vector.h"
 
@@ -1286,4 +1286,60 @@ TEST(SurfaceNormalsDeterminism, WorkspaceReuseChangesNothing)
       }
     }
   }
+}
+
+TEST(SurfaceNormalsStatistics, PointsWithoutWeightTakeThePlainAverageOfTheirFaces)
+{
+  // Point 1 is a straight (180 degree) corner of two pentagons folded along
+  // the x axis: Max gives it no weight from either, so its normal is the
+  // plain average of the two unit normals (0, 0, 1) and (0, 1, 0) (the first
+  // pentagon's is +z, the second's, which runs the shared edges the other way,
+  // +y). Point 6 sits on a zero-length edge of
+  // a hexagon (repeated consecutive id): Angle and Max give it nothing, the
+  // average is the hexagon's normal. Point 9 is used by no face: (0, 0, 0).
+  Mesh m;
+  for (const dvec3& p : { dvec3(0, 0, 0),
+         dvec3(1, 0, 0),
+         dvec3(2, 0, 0),
+         dvec3(2, 1, 0),
+         dvec3(0, 1, 0),
+         dvec3(2, 0, 1),
+         dvec3(5, 0, 0),
+         dvec3(6, 0, 0),
+         dvec3(6, 1, 0),
+         dvec3(9, 9, 9),
+         dvec3(0, 0, 1) })
+  {
+    m.AddPoint(p);
+  }
+  m.AddCell({ 0, 1, 2, 3, 4 });  // z = 0, counter-clockwise from +z
+  m.AddCell({ 2, 1, 0, 10, 5 }); // y = 0, normal +y
+  m.AddCell({ 6, 6, 7, 8 });     // repeated id: the corners at 6 have a zero-length edge
+  const dvec3 folded = glm::normalize(dvec3(0, 0, 1) + dvec3(0, 1, 0));
+  for (NormalWeighting w : kWeightings)
+  {
+    for (unsigned threads : { 1u, 2u, 3u })
+    {
+      const Result<double> r = RunPoints<double>(m, w, true, threads);
+      const std::string what = Describe(w, true, threads);
+      EXPECT_TRUE(WellFormed(r)) << what;
+      EXPECT_EQ(r.stats.degenerateFaces, 0u) << what;
+      EXPECT_EQ(r.stats.pointsWithoutNormal, 1u) << what;
+      EXPECT_EQ(r.valid[9], 0) << what;
+      EXPECT_EQ(r.normals[9], dvec3(0.0)) << what;
+      const bool weightless = w == NormalWeighting::Max || w == NormalWeighting::Angle;
+      // Angle gives the straight corner its angle (pi): only Max has no weight at 1.
+      EXPECT_EQ(r.stats.averagedPoints, w == NormalWeighting::Max ? 2u : (weightless ? 1u : 0u))
+        << what;
+      EXPECT_EQ(r.valid[1], 1) << what;
+      EXPECT_LT(AngleBetween(r.normals[1], folded), 1e-12) << what << ": " << Str(r.normals[1]);
+      EXPECT_EQ(r.valid[6], 1) << what;
+      EXPECT_LT(AngleBetween(r.normals[6], dvec3(0, 0, 1)), 1e-12)
+        << what << ": " << Str(r.normals[6]);
+    }
+  }
+  // Float points and float accumulation: the same (the float path's unit normals).
+  const Result<float> r = RunPoints<float, float>(m, NormalWeighting::Max, false, 2);
+  EXPECT_EQ(r.stats.averagedPoints, 2u);
+  EXPECT_LT(AngleBetween(dvec3(r.normals[1]), folded), 1e-6) << Str(r.normals[1]);
 }

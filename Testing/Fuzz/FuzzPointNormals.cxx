@@ -7,7 +7,7 @@
 // threads give bit-identical results.
 #include "FuzzInput.h"
 
-#include "li/SurfaceNormals.h"
+#include "li/PointNormals.h"
 
 #include <glm/geometric.hpp>
 

@@ -35,7 +35,7 @@
 #define LI_MESH_TOPOLOGY_H
 
 #include "li/Memory.h"
-#include "li/SurfaceNormals.h"
+#include "li/PointNormals.h"
 #include "li/Types.h"
 
 #include <cstddef>

@@ -26,7 +26,7 @@
 #ifndef LI_REFERENCE_TOPOLOGY_H
 #define LI_REFERENCE_TOPOLOGY_H
 
-#include "li/SurfaceNormals.h"
+#include "li/PointNormals.h"
 #include "li/Types.h"
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "li/SurfaceNormals.h"
+#include "li/PointNormals.h"
 
 #include "li/Parallel.h"
 #include "li/PlaneNormal.h"
@@ -550,6 +550,22 @@ struct FaceKernel
   bool fast;          ///< the float fast path is usable (scale^2 is a normal float)
 
   static constexpr bool kHasFastPath = std::is_same<P, float>::value && W != NormalWeighting::Angle;
+
+  /// The call's scale 2^-k (ScaleOfBox) and what follows from it.
+  void SetScale(double s) noexcept
+  {
+    this->scale = s;
+    this->weightScale = kScaleEdges<P> ? 1.0
+      : W == NormalWeighting::Area     ? s * s
+      : W == NormalWeighting::Max      ? 1.0 / (s * s)
+                                       : 1.0;
+    // s = 2^-k; the fast path needs s^2 and the unscaled squared lengths it
+    // admits (2^(2k +- 40)) well inside float's normal range.
+    int exponent = 0;
+    std::frexp(s, &exponent);
+    this->fast = exponent >= -30 && exponent <= 30;
+    this->scale2 = this->fast ? static_cast<float>(s * s) : 1.0f;
+  }
 
   /**
    * Evaluates face f: calls add(id, weight) for its corners with owned(id),
@@ -1105,6 +1121,98 @@ std::size_t NormalizeRange(const Vec3<A>* acc,
   return missing;
 }
 
+/**
+ * The plain average of the unit normals of the valid faces around each point
+ * that NormalizeRange left without a normal (pointNormals (0, 0, 0)): its
+ * weights were all zero (Max and Angle at a straight or zero-length corner)
+ * or their sum cancelled or left the range. The faces that touch such a
+ * point are listed in parallel (ranges in face order), then added serially in
+ * increasing face order, so the result is the same for any thread count.
+ * Returns the number of points that got a normal.
+ */
+template<typename P, typename N>
+std::size_t PlainAverageOfUnnormalized(Span<const Vec3<P>> points,
+  const PolygonCells& cells,
+  double scale,
+  unsigned nThreads,
+  Span<Vec3<N>> pointNormals,
+  std::uint8_t* valid)
+{
+  const std::size_t nPoints = points.size();
+  const std::size_t nFaces = cells.Size();
+  std::vector<std::uint8_t> missing(nPoints, 0);
+  std::vector<std::int64_t> ids;
+  for (std::size_t v = 0; v < nPoints; ++v)
+  {
+    const Vec3<N>& n = pointNormals[v];
+    if (n.x == N(0) && n.y == N(0) && n.z == N(0))
+    {
+      missing[v] = 1;
+      ids.push_back(static_cast<std::int64_t>(v));
+    }
+  }
+  if (ids.empty())
+  {
+    return 0;
+  }
+  std::vector<std::vector<std::size_t>> faces(nThreads);
+  ParallelRanges(nFaces,
+    nThreads,
+    [&](unsigned t, std::size_t begin, std::size_t end)
+    {
+      for (std::size_t f = begin; f < end; ++f)
+      {
+        const std::int64_t n = FaceSize(cells.offsets.data(), f, cells.connectivity.size());
+        const std::int64_t* face = cells.connectivity.data() + (n > 0 ? cells.offsets[f] : 0);
+        for (std::int64_t i = 0; i < n; ++i)
+        {
+          if (static_cast<std::uint64_t>(face[i]) < nPoints &&
+            missing[static_cast<std::size_t>(face[i])])
+          {
+            faces[t].push_back(f);
+            break;
+          }
+        }
+      }
+    });
+  FaceKernel<P, NormalWeighting::Uniform> kernel;
+  kernel.points = points;
+  kernel.off = cells.offsets.data();
+  kernel.conn = cells.connectivity.data();
+  kernel.connSize = cells.connectivity.size();
+  kernel.SetScale(scale);
+  std::vector<dvec3> sums(ids.size(), dvec3(0.0));
+  const auto slot = [&](std::int64_t v)
+  { return static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin()); };
+  const auto owned = [&](std::int64_t v) { return missing[static_cast<std::size_t>(v)] != 0; };
+  const auto add = [&](std::int64_t v, const auto& w) { Add3(sums[slot(v)], w); };
+  for (const auto& list : faces)
+  {
+    for (const std::size_t f : list)
+    {
+      bool allOwned = true;
+      kernel.Face(f, owned, add, &allOwned);
+    }
+  }
+  std::size_t averaged = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    const NormalResult<double> r = SafeNormalize(sums[i]);
+    if (!r.Ok())
+    {
+      continue;
+    }
+    const auto v = static_cast<std::size_t>(ids[i]);
+    pointNormals[v] = Vec3<N>(r.normal);
+    if (valid)
+    {
+      valid[v] = 1;
+    }
+    ++averaged;
+  }
+  return averaged;
+}
+
 /// The workspace's scratch sums of type A.
 template<typename A>
 std::vector<Vec3<A>>& Sums(NormalsWorkspace& ws);
@@ -1155,27 +1263,19 @@ NormalsStatistics PointNormalsImpl(Span<const Vec3<P>> points,
   kernel.off = cells.offsets.data();
   kernel.conn = cells.connectivity.data();
   kernel.connSize = cells.connectivity.size();
-  const auto setScale = [](FaceKernel<P, W>& kernel, double scale)
-  {
-    kernel.scale = scale;
-    kernel.weightScale = kScaleEdges<P> ? 1.0
-      : W == NormalWeighting::Area      ? scale * scale
-      : W == NormalWeighting::Max       ? 1.0 / (scale * scale)
-                                        : 1.0;
-    // scale = 2^-k; the fast path needs scale^2 and the unscaled squared
-    // lengths it admits (2^(2k +- 40)) well inside float's normal range.
-    int exponent = 0;
-    std::frexp(scale, &exponent);
-    kernel.fast = exponent >= -30 && exponent <= 30;
-    kernel.scale2 = kernel.fast ? static_cast<float>(scale * scale) : 1.0f;
-  };
   if (nThreads == 1)
   {
-    setScale(kernel, EdgeScale(points, 1));
+    kernel.SetScale(EdgeScale(points, 1));
     std::fill(acc, acc + nPoints, Vec3<A>(A(0)));
     stats.degenerateFaces = AccumulateRange<A>(kernel, 0, nFaces, OwnAll{}, acc, nullptr);
     stats.pointsWithoutNormal =
       NormalizeRange<A, N>(acc, 0, static_cast<std::int64_t>(nPoints), pointNormals.data(), valid);
+    if (stats.pointsWithoutNormal > 0)
+    {
+      stats.averagedPoints =
+        PlainAverageOfUnnormalized<P, N>(points, cells, kernel.scale, 1, pointNormals, valid);
+      stats.pointsWithoutNormal -= stats.averagedPoints;
+    }
     return stats;
   }
 
@@ -1249,7 +1349,7 @@ NormalsStatistics PointNormalsImpl(Span<const Vec3<P>> points,
         h = glm::max(h, hi[k]);
       }
       FaceKernel<P, W> mineKernel = kernel;
-      setScale(mineKernel, ScaleOfBox(l, h, nPoints));
+      mineKernel.SetScale(ScaleOfBox(l, h, nPoints));
       // 2. Each thread adds the corners it owns in its own range, listing
       // the faces with corners of earlier owners (the seam).
       const std::size_t b = FaceBegin(t);
@@ -1281,6 +1381,17 @@ NormalsStatistics PointNormalsImpl(Span<const Vec3<P>> points,
   {
     stats.degenerateFaces += degenerate[t];
     stats.pointsWithoutNormal += missing[t];
+  }
+  if (stats.pointsWithoutNormal > 0)
+  {
+    for (unsigned t = 1; t < nThreads; ++t)
+    {
+      lo[0] = glm::min(lo[0], lo[t]);
+      hi[0] = glm::max(hi[0], hi[t]);
+    }
+    stats.averagedPoints = PlainAverageOfUnnormalized<P, N>(
+      points, cells, ScaleOfBox(lo[0], hi[0], nPoints), nThreads, pointNormals, valid);
+    stats.pointsWithoutNormal -= stats.averagedPoints;
   }
   return stats;
 }

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file SurfaceNormals.h
+ * @file PointNormals.h
  * @brief Face and vertex normals of polygon meshes: four weightings, robust
  * to degenerate faces and NaN input, deterministic for any thread count.
  *
  * Cells use VTK's vtkCellArray layout (offsets + connectivity), so the VTK
  * filter hands its arrays over without copying.
  */
-#ifndef LI_SURFACE_NORMALS_H
-#define LI_SURFACE_NORMALS_H
+#ifndef LI_POINT_NORMALS_H
+#define LI_POINT_NORMALS_H
 
 #include "li/Types.h"
 
@@ -43,8 +43,13 @@ struct NormalsStatistics
   /// Faces that contribute nothing: fewer than 3 points, zero area, repeated
   /// or collinear points, NaN/Inf coordinates, point ids out of range.
   std::size_t degenerateFaces = 0;
-  /// Points used by no valid face: their normal is the fallback (0, 0, 0).
+  /// Points without a normal: used by no valid face, or whose valid faces'
+  /// unit normals cancel; their normal is (0, 0, 0).
   std::size_t pointsWithoutNormal = 0;
+  /// Points whose weighted sum was zero (all their weights zero, e.g. Max at a
+  /// polygon's straight corner) or unusable, given the plain average of their
+  /// valid faces' unit normals instead (PointNormals only).
+  std::size_t averagedPoints = 0;
 };
 
 /**
@@ -92,10 +97,15 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
 
 /**
  * Unit normal of each point: the weighted sum of the normals of the valid
- * faces around it, normalized. A point with no valid face gets (0, 0, 0) and is
- * counted; NaN/Inf coordinates never reach a neighbour's normal (the faces
- * they touch are degenerate). pointNormals.size() must be points.size().
- * Optional: pointValid (size points.size()) receives 1 where a normal exists.
+ * faces around it, normalized. A point whose weights are all zero (Angle and
+ * Max give a corner with a zero-length edge nothing, Max a straight 180 degree
+ * corner too), or whose sum cancels or leaves the range, takes the plain
+ * average of its valid faces' unit normals (counted in averagedPoints); only
+ * if that is zero too, or the point has no valid face, it gets (0, 0, 0) and
+ * is counted in pointsWithoutNormal. NaN/Inf coordinates never reach a
+ * neighbour's normal (the faces they touch are degenerate).
+ * pointNormals.size() must be points.size(). Optional: pointValid (size
+ * points.size()) receives 1 where a normal exists.
  *
  * Weights of a corner with unit face normal n, interior angle alpha and
  * incident edges a, b (from the corner to its two neighbours in the cell):
@@ -106,7 +116,8 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
  * - Max: sin(alpha) / (|a| |b|) n = (a x b) / (|a|^2 |b|^2) for a triangle;
  *   for a polygon |a x b| / (|a|^2 |b|^2) on the polygon's n. A polygon corner
  *   with a zero-length edge (repeated consecutive point) has no angle: Angle
- *   and Max give it nothing (nor Max a straight 180 degree corner).
+ *   and Max give it nothing (nor Max a straight 180 degree corner); a point
+ *   with no weight at all takes the plain average above.
  * Polygons (more than 3 points): n is the area vector (sum of the cross
  * products of the fan from the first point, in double), so non-planar cells
  * get their mean plane's normal.
@@ -135,7 +146,13 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
  * accumulation. Within one mesh,
  * faces whose sizes differ by more than ~1e9 (Max, float accumulation) or
  * ~1e19 (Area, float accumulation) can leave the float range; such a point's
- * sum is rejected by li::SafeNormalize and the point reported, never NaN.
+ * sum is rejected by li::SafeNormalize and the point takes the plain average
+ * (never NaN).
+ *
+ * The plain average costs nothing unless a point is left without a normal:
+ * then one parallel pass over the faces lists those that touch such a point
+ * and they are added serially in face order (bit-identical for any thread
+ * count); a mesh with points that no face uses pays that pass every call.
  *
  * Threads: faces are cut into contiguous ranges, one per thread; a point is
  * owned by the thread whose range holds its first face, and only its owner
