@@ -740,6 +740,30 @@ TEST(MeshTopology, EdgeStructureMatchesTheReferenceOnStressMeshes)
         {
           EXPECT_EQ(theirSplit.connectivity, oriented) << context;
         }
+        // The two passes apart, the fan steps made by the split itself: the same.
+        li::EdgeClasses classes;
+        li::ClassifyEdges<double>(topology, normals, angle, threads, classes, false);
+        EXPECT_TRUE(classes.step.empty());
+        const li::SharpEdgeSplit fromClasses =
+          li::SplitByClasses(topology, oriented, classes, threads);
+        EXPECT_EQ(fromClasses.addedPoints, mineSplit.addedPoints) << context;
+        EXPECT_TRUE(fromClasses.connectivity == mineSplit.connectivity) << context;
+        EXPECT_TRUE(fromClasses.originalPoint == mineSplit.originalPoint) << context;
+        li::EdgeClasses withSteps;
+        li::ClassifyEdges<double>(topology, normals, angle, 1, withSteps, true);
+        EXPECT_TRUE(li::SameClasses(classes, withSteps)) << context;
+        li::Buffer<li::TopologyIndex> steps;
+        li::FanSteps(topology, classes, steps, threads);
+        EXPECT_TRUE(steps == withSteps.step) << context;
+        // Another angle that splits differently has other classes.
+        li::EdgeClasses other;
+        li::ClassifyEdges<double>(
+          topology, normals, angle + 0.5 * (180.0 - angle), 1, other, false);
+        const li::SharpEdgeSplit otherSplit = li::SplitByClasses(topology, oriented, other, 1);
+        if (otherSplit.addedPoints != mineSplit.addedPoints)
+        {
+          EXPECT_FALSE(li::SameClasses(classes, other)) << context;
+        }
       }
     }
   }

@@ -130,22 +130,23 @@ private:
 } // namespace
 
 template<typename N>
-SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
-  Span<const std::int64_t> connectivity,
+void ClassifyEdges(const PolygonTopology& topology,
   Span<const Vec3<N>> faceNormals,
   double featureAngle,
-  unsigned threads)
+  unsigned threads,
+  EdgeClasses& classes,
+  bool withSteps)
 {
   constexpr double degreesToRadians = 3.14159265358979323846 / 180.0;
   const double cosAngle = std::cos(featureAngle * degreesToRadians);
-  const std::size_t numberOfPoints = topology.NumberOfPoints();
   const std::size_t numberOfCells = topology.NumberOfCells();
   const PolygonCells& cells = topology.Cells();
   const unsigned nThreads = ResolveThreads(threads, cells.connectivity.size());
 
   // Degenerate cells, then the smooth half-edges (a twin, both cells with a
   // normal, dot > cos), in parallel.
-  Buffer<std::uint8_t> degenerate(numberOfCells);
+  classes.degenerate.resize(numberOfCells);
+  Buffer<std::uint8_t>& degenerate = classes.degenerate;
   ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
@@ -162,15 +163,22 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
       glm::dot(glm::dvec3(faceNormals[static_cast<std::size_t>(a)]),
         glm::dvec3(faceNormals[static_cast<std::size_t>(b)])) > cosAngle;
   };
-  // The step around a smooth fan, in cell order (the neighbours' data is
-  // near): from corner k through the half-edge arriving there to its twin,
-  // which leaves the point from the next cell when the two cells agree in
-  // orientation; -1 when that edge does not join the cells (or they do not
-  // agree: the union-find decides).
-  // Each edge is tested once, by the lower of its two half-edges, which
-  // writes both halves (every entry is written exactly once).
-  Buffer<TopologyIndex> step(cells.connectivity.size());
-  Buffer<std::uint8_t> joined(cells.connectivity.size()); // half-edge with a twin, smooth
+  // Each edge with twins is tested once, by the lower of its two half-edges,
+  // which writes both halves (every entry is written exactly once). A
+  // manifold edge without twins (a cell has it twice) is tested by each of
+  // its half-edges against the edge's other cell. With steps, also the step
+  // around a smooth fan (see SplitByClasses), in the same pass.
+  classes.joined.resize(cells.connectivity.size());
+  if (withSteps)
+  {
+    classes.step.resize(cells.connectivity.size());
+  }
+  else
+  {
+    classes.step.clear();
+  }
+  Buffer<std::uint8_t>& joined = classes.joined;
+  TopologyIndex* step = withSteps ? classes.step.data() : nullptr;
   ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
@@ -184,37 +192,96 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
           {
             continue; // written by the twin
           }
-          const bool smooth =
-            twin >= 0 && smoothPair(static_cast<std::int64_t>(c), topology.CornerCell(twin));
-          const bool walk = smooth && topology.TwinAgrees(h);
-          joined[static_cast<std::size_t>(h)] = smooth;
-          step[static_cast<std::size_t>(topology.NextCorner(h))] =
-            walk ? static_cast<TopologyIndex>(twin) : TopologyIndex(-1);
-          if (twin >= 0)
+          if (twin < 0)
           {
-            joined[static_cast<std::size_t>(twin)] = smooth;
+            const std::int64_t edge = topology.CornerEdge(h);
+            const bool manifold =
+              edge >= 0 && topology.EdgeCellCount(static_cast<std::size_t>(edge)) == 2;
+            joined[static_cast<std::size_t>(h)] = manifold &&
+              smoothPair(static_cast<std::int64_t>(c),
+                topology.OtherCell(static_cast<std::size_t>(edge), static_cast<std::int64_t>(c)));
+            if (step)
+            {
+              step[static_cast<std::size_t>(topology.NextCorner(h))] = TopologyIndex(-1);
+            }
+            continue;
+          }
+          const bool smooth = smoothPair(static_cast<std::int64_t>(c), topology.CornerCell(twin));
+          joined[static_cast<std::size_t>(h)] = smooth;
+          joined[static_cast<std::size_t>(twin)] = smooth;
+          if (step)
+          {
+            const bool walk = smooth && topology.TwinAgrees(h);
+            step[static_cast<std::size_t>(topology.NextCorner(h))] =
+              walk ? static_cast<TopologyIndex>(twin) : TopologyIndex(-1);
             step[static_cast<std::size_t>(topology.NextCorner(twin))] =
               walk ? static_cast<TopologyIndex>(h) : TopologyIndex(-1);
           }
         }
       }
     });
+}
+
+void FanSteps(const PolygonTopology& topology,
+  const EdgeClasses& classes,
+  Buffer<TopologyIndex>& step,
+  unsigned threads)
+{
+  const std::size_t corners = topology.Cells().connectivity.size();
+  const std::uint8_t* joined = classes.joined.data();
+  step.resize(corners);
+  ParallelRanges(corners,
+    ResolveThreads(threads, corners),
+    [&](unsigned, std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const std::int64_t h = topology.PreviousCorner(static_cast<std::int64_t>(k));
+        const std::int64_t twin = topology.Twin(h);
+        step[k] = twin >= 0 && joined[static_cast<std::size_t>(h)] && topology.TwinAgrees(h)
+          ? static_cast<TopologyIndex>(twin)
+          : TopologyIndex(-1);
+      }
+    });
+}
+
+bool SameClasses(const EdgeClasses& a, const EdgeClasses& b) noexcept
+{
+  return a.degenerate.size() == b.degenerate.size() && a.joined.size() == b.joined.size() &&
+    std::equal(a.degenerate.begin(), a.degenerate.end(), b.degenerate.begin()) &&
+    std::equal(a.joined.begin(), a.joined.end(), b.joined.begin());
+}
+
+SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  const EdgeClasses& classes,
+  unsigned threads)
+{
+  const std::size_t numberOfPoints = topology.NumberOfPoints();
+  const std::size_t numberOfCells = topology.NumberOfCells();
+  const PolygonCells& cells = topology.Cells();
+  const unsigned nThreads = ResolveThreads(threads, cells.connectivity.size());
+  const std::uint8_t* degenerate = classes.degenerate.data();
+  const std::uint8_t* joined = classes.joined.data();
+  // The fan steps (ClassifyEdges makes them when asked).
+  Buffer<TopologyIndex> ownSteps;
+  const TopologyIndex* step = classes.step.data();
+  if (classes.step.size() != cells.connectivity.size())
+  {
+    FanSteps(topology, classes, ownSteps, nThreads);
+    step = ownSteps.data();
+  }
   // The cell that the edge of half-edge h joins to `cell` (a smooth manifold
-  // edge), else -1; irregular manifold edges (a cell has the edge twice)
-  // have no twin and are tested here.
+  // edge), else -1.
   const auto joins = [&](std::int64_t h, std::int64_t cell) -> std::int64_t
   {
-    if (topology.Twin(h) >= 0)
-    {
-      return joined[static_cast<std::size_t>(h)] ? topology.CornerCell(topology.Twin(h)) : -1;
-    }
-    const std::int64_t edge = topology.CornerEdge(h);
-    if (edge < 0 || topology.EdgeCellCount(static_cast<std::size_t>(edge)) != 2)
+    if (!joined[static_cast<std::size_t>(h)])
     {
       return -1;
     }
-    const std::int64_t other = topology.OtherCell(static_cast<std::size_t>(edge), cell);
-    return smoothPair(cell, other) ? other : -1;
+    const std::int64_t twin = topology.Twin(h);
+    return twin >= 0 ? topology.CornerCell(twin)
+                     : topology.OtherCell(static_cast<std::size_t>(topology.CornerEdge(h)), cell);
   };
 
   // Regions around each point, over point ranges; each range's entries are
@@ -260,7 +327,7 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
           }
         }
         const auto point = static_cast<std::int64_t>(p);
-        const int count = regions.Label(topology, point, degenerate.data(), joins);
+        const int count = regions.Label(topology, point, degenerate, joins);
         if (count <= 1)
         {
           continue;
@@ -350,15 +417,25 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   return split;
 }
 
-template SharpEdgeSplit SplitSharpEdges<float>(const PolygonTopology&,
-  Span<const std::int64_t>,
-  Span<const Vec3<float>>,
-  double,
-  unsigned);
-template SharpEdgeSplit SplitSharpEdges<double>(const PolygonTopology&,
-  Span<const std::int64_t>,
-  Span<const Vec3<double>>,
-  double,
-  unsigned);
+template<typename N>
+SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  Span<const Vec3<N>> faceNormals,
+  double featureAngle,
+  unsigned threads)
+{
+  EdgeClasses classes;
+  ClassifyEdges<N>(topology, faceNormals, featureAngle, threads, classes, true);
+  return SplitByClasses(topology, connectivity, classes, threads);
+}
+
+#define LI_INSTANTIATE_SPLIT(N)                                                                    \
+  template void ClassifyEdges<N>(                                                                  \
+    const PolygonTopology&, Span<const Vec3<N>>, double, unsigned, EdgeClasses&, bool);            \
+  template SharpEdgeSplit SplitSharpEdges<N>(                                                      \
+    const PolygonTopology&, Span<const std::int64_t>, Span<const Vec3<N>>, double, unsigned);
+LI_INSTANTIATE_SPLIT(float)
+LI_INSTANTIATE_SPLIT(double)
+#undef LI_INSTANTIATE_SPLIT
 
 } // namespace li

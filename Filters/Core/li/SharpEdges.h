@@ -48,8 +48,9 @@ struct SharpEdgeSplit
  * normal (or zero) per cell of that connectivity. The point numbering equals
  * vtkPolyDataNormals' for the same mesh.
  *
- * Work: one pass over the edges (is each manifold edge smooth?) and one over
- * the points (a union-find over each point's cells), both in parallel on
+ * Work: one pass over the edges (is each manifold edge smooth? ClassifyEdges)
+ * and one over the points (a union-find over each point's cells;
+ * SplitByClasses), both in parallel on
  * `threads` (li::ResolveThreads; the result is the same for every value),
  * then the rewrite of the cells that get a new point.
  */
@@ -58,6 +59,60 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   Span<const Vec3<N>> faceNormals,
   double featureAngle,
+  unsigned threads = 1);
+
+/**
+ * What SplitSharpEdges decides from the face normals alone, its first pass:
+ * the class (smooth or sharp) of every edge. Everything the split does after
+ * it depends on these classes and the cells only, so two meshes with the same
+ * cells and the same classes split alike (a deforming mesh whose edges keep
+ * their class reuses its split: SameClasses).
+ */
+struct EdgeClasses
+{
+  /// Per cell: 1 when its normal is (0, 0, 0) (it neither joins nor splits).
+  Buffer<std::uint8_t> degenerate;
+  /// Per half-edge: 1 when its edge is manifold and joins its two cells, both
+  /// with a normal, at an angle below the feature angle.
+  Buffer<std::uint8_t> joined;
+  /// Per corner, optional: the step around a smooth fan (the twin of the
+  /// half-edge arriving at the corner when its two cells join and agree in
+  /// orientation, else -1). Empty: SplitByClasses makes it.
+  Buffer<TopologyIndex> step;
+};
+
+/**
+ * SplitSharpEdges' first pass: the classes of the edges of `topology` for
+ * the cells' unit normals (or zero), in parallel (the same for any thread
+ * count). withSteps: also the fan steps (one pass for both, as a split that
+ * follows needs them; without, for comparing classes only).
+ */
+template<typename N>
+void ClassifyEdges(const PolygonTopology& topology,
+  Span<const Vec3<N>> faceNormals,
+  double featureAngle,
+  unsigned threads,
+  EdgeClasses& classes,
+  bool withSteps = true);
+
+/**
+ * The fan steps of `classes` (EdgeClasses::step) into `step`, one parallel
+ * pass over the corners: what ClassifyEdges writes with withSteps.
+ */
+void FanSteps(const PolygonTopology& topology,
+  const EdgeClasses& classes,
+  Buffer<TopologyIndex>& step,
+  unsigned threads = 1);
+
+/// Whether two classifications are the same (degenerate cells and joined
+/// half-edges; the steps follow from them).
+bool SameClasses(const EdgeClasses& a, const EdgeClasses& b) noexcept;
+
+/// SplitSharpEdges' regions and rewrite from classes that ClassifyEdges made
+/// on the same topology.
+SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  const EdgeClasses& classes,
   unsigned threads = 1);
 
 } // namespace li
