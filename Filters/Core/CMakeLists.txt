@@ -12,7 +12,9 @@ add_library(LocalIlluminationCore
 # without errno for sqrt and without the assumption that FP exceptions are
 # observed; neither flag changes a result (IEEE rounding is kept). No FMA
 # contraction, so that its SIMD clones (SSE2, AVX2, AVX-512F) give identical bits.
-set_source_files_properties(li/ReflectionVectors.cxx PROPERTIES COMPILE_OPTIONS
+# The face normals' block of square roots and divisions (li/PointNormals.cxx)
+# vectorizes under the same flags.
+set_source_files_properties(li/ReflectionVectors.cxx li/PointNormals.cxx PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno;-fno-trapping-math;-ffp-contract=off>")
 add_library(LocalIllumination::Core ALIAS LocalIlluminationCore)
 set_target_properties(LocalIlluminationCore PROPERTIES EXPORT_NAME Core)

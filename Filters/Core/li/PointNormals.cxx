@@ -1449,52 +1449,139 @@ NormalsStatistics FaceNormals(Span<const Vec3<P>> points,
     return stats;
   }
   const unsigned nThreads = ResolveThreads(threads, nFaces);
-  const double scale = EdgeScale(points, nThreads);
   const std::uint64_t nPoints = points.size();
-  std::uint8_t* valid = faceValid.size() == nFaces ? faceValid.data() : nullptr;
-  std::vector<std::size_t> degenerate(nThreads, 0);
   const std::int64_t* off = cells.offsets.data();
   const std::int64_t* conn = cells.connectivity.data();
   const std::uint64_t connSize = cells.connectivity.size();
+  // The scale only matters to polygons and double points' triangles (float
+  // points' triangles are formed unscaled): the bounds pass only for them.
+  bool scaled = kScaleEdges<P>;
+  for (std::size_t f = 0; f < nFaces && !scaled; ++f)
+  {
+    scaled = off[f + 1] - off[f] != 3;
+  }
+  const double scale = scaled ? EdgeScale(points, nThreads) : 1.0;
+  std::uint8_t* valid = faceValid.size() == nFaces ? faceValid.data() : nullptr;
+  std::vector<std::size_t> degenerate(nThreads, 0);
   RunThreads(nThreads,
     [&](unsigned t)
     {
+      // Blocks of faces, each in passes the compiler vectorizes: the
+      // triangles' corners gathered, their edges and area vectors (the
+      // arithmetic of MakeTriangle's first answer), then the faces that need
+      // more (an ill-conditioned corner 0, polygons) one by one, then the
+      // square roots and divisions of the block, then the normals. Every face
+      // gets the operations, in the order, of MakeTriangle or MakePolygon and
+      // UnitFromSquared.
+      constexpr std::size_t kBlock = 128;
+      double q[9][kBlock];
+      dvec3 area[kBlock];
+      double area2[kBlock];
+      double bound[kBlock];
+      double sum[kBlock];
+      double inverse[kBlock];
+      std::uint8_t kind[kBlock]; // 0 invalid, 1 triangle, 2 polygon
+      std::uint8_t ok[kBlock];
       std::size_t count = 0;
-      for (std::size_t f = PartBegin(nFaces, t, nThreads); f < PartBegin(nFaces, t + 1, nThreads);
-           ++f)
+      const std::size_t last = PartBegin(nFaces, t + 1, nThreads);
+      for (std::size_t first = PartBegin(nFaces, t, nThreads); first < last; first += kBlock)
       {
-        const std::int64_t n = FaceSize(off, f, connSize);
-        const std::int64_t* ids = conn + off[f];
-        bool ok = n >= 3 && IdsInRange(ids, n, nPoints);
-        dvec3 normal(0.0);
-        if (ok && n == 3)
+        const std::size_t m = std::min(kBlock, last - first);
+        for (std::size_t i = 0; i < m; ++i)
         {
-          Triangle tri;
-          ok = MakeTriangle<kScaleEdges<P>>(dvec3(points[static_cast<std::size_t>(ids[0])]),
-            dvec3(points[static_cast<std::size_t>(ids[1])]),
-            dvec3(points[static_cast<std::size_t>(ids[2])]),
-            scale,
-            tri);
-          if (ok)
+          const std::size_t f = first + i;
+          const std::int64_t n = FaceSize(off, f, connSize);
+          const std::int64_t* ids = conn + off[f];
+          const bool good = n >= 3 && IdsInRange(ids, n, nPoints);
+          kind[i] = !good ? 0 : (n == 3 ? 1 : 2);
+          for (int k = 0; k < 3; ++k)
           {
-            normal = UnitFromSquared(tri.c, tri.c2);
+            const dvec3 x =
+              kind[i] == 1 ? dvec3(points[static_cast<std::size_t>(ids[k])]) : dvec3(0.0);
+            q[3 * k][i] = x.x;
+            q[3 * k + 1][i] = x.y;
+            q[3 * k + 2][i] = x.z;
           }
         }
-        else if (ok)
+        for (std::size_t i = 0; i < m; ++i)
         {
-          dvec3 c;
-          double c2 = 0.0;
-          ok = MakePolygon(points, ids, n, scale, c, c2);
-          if (ok)
+          // e0 = q2 - q1, e1 = q0 - q2, e2 = q1 - q0 (scaled for double
+          // points), L = e.e, c = e1 x e2 (glm::cross), c2 = c.c.
+          double e[3][3];
+          for (int a = 0; a < 3; ++a)
           {
-            normal = UnitFromSquared(c, c2);
+            e[0][a] = q[6 + a][i] - q[3 + a][i];
+            e[1][a] = q[a][i] - q[6 + a][i];
+            e[2][a] = q[3 + a][i] - q[a][i];
+            if constexpr (kScaleEdges<P>)
+            {
+              e[0][a] *= scale;
+              e[1][a] *= scale;
+              e[2][a] *= scale;
+            }
           }
+          const double l0 = e[0][0] * e[0][0] + e[0][1] * e[0][1] + e[0][2] * e[0][2];
+          const double l1 = e[1][0] * e[1][0] + e[1][1] * e[1][1] + e[1][2] * e[1][2];
+          const double l2 = e[2][0] * e[2][0] + e[2][1] * e[2][1] + e[2][2] * e[2][2];
+          const double cx = e[1][1] * e[2][2] - e[2][1] * e[1][2];
+          const double cy = e[1][2] * e[2][0] - e[2][2] * e[1][0];
+          const double cz = e[1][0] * e[2][1] - e[2][0] * e[1][1];
+          area[i] = dvec3(cx, cy, cz);
+          area2[i] = cx * cx + cy * cy + cz * cz;
+          bound[i] = kWellShapedSine2 * l1 * l2;
+          sum[i] = l0 + l1 + l2;
         }
-        faceNormals[f] = Vec3<N>(normal);
-        count += ok ? 0 : 1;
-        if (valid)
+        for (std::size_t i = 0; i < m; ++i)
         {
-          valid[f] = ok ? 1 : 0;
+          bool good = kind[i] != 0;
+          if (kind[i] == 1 && area2[i] > bound[i])
+          {
+            good = std::isfinite(sum[i]);
+          }
+          else if (kind[i] != 0)
+          {
+            const std::size_t f = first + i;
+            const std::int64_t* ids = conn + off[f];
+            if (kind[i] == 1)
+            {
+              Triangle tri;
+              good = MakeTriangle<kScaleEdges<P>>(dvec3(points[static_cast<std::size_t>(ids[0])]),
+                dvec3(points[static_cast<std::size_t>(ids[1])]),
+                dvec3(points[static_cast<std::size_t>(ids[2])]),
+                scale,
+                tri);
+              area[i] = tri.c;
+              area2[i] = tri.c2;
+            }
+            else
+            {
+              good = MakePolygon(points, ids, off[f + 1] - off[f], scale, area[i], area2[i]);
+            }
+          }
+          ok[i] = good ? 1 : 0;
+          area2[i] = good ? area2[i] : 1.0;
+        }
+        for (std::size_t i = 0; i < m; ++i)
+        {
+          inverse[i] = 1.0 / std::sqrt(area2[i]);
+        }
+        for (std::size_t i = 0; i < m; ++i)
+        {
+          const std::size_t f = first + i;
+          dvec3 normal(0.0);
+          if (ok[i])
+          {
+            // UnitFromSquared, its square root and division made above.
+            const double c2 = area2[i];
+            normal =
+              c2 > 1e-280 && c2 < 1e280 ? area[i] * inverse[i] : SafeNormalize(area[i]).normal;
+          }
+          faceNormals[f] = Vec3<N>(normal);
+          count += ok[i] ? 0 : 1;
+          if (valid)
+          {
+            valid[f] = ok[i];
+          }
         }
       }
       degenerate[t] = count;

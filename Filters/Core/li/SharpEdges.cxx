@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace li
 {
@@ -163,11 +164,12 @@ void ClassifyEdges(const PolygonTopology& topology,
       glm::dot(glm::dvec3(faceNormals[static_cast<std::size_t>(a)]),
         glm::dvec3(faceNormals[static_cast<std::size_t>(b)])) > cosAngle;
   };
-  // Each edge with twins is tested once, by the lower of its two half-edges,
-  // which writes both halves (every entry is written exactly once). A
-  // manifold edge without twins (a cell has it twice) is tested by each of
-  // its half-edges against the edge's other cell. With steps, also the step
-  // around a smooth fan (see SplitByClasses), in the same pass.
+  // Every half-edge tests its own edge, against its twin's cell: the test is
+  // symmetric (the same products and sums either way), so both halves agree,
+  // and the loop writes in order without a branch on which half comes first.
+  // A manifold edge without twins (a cell has it twice) is tested against
+  // the edge's other cell. With steps, also the step around a smooth fan
+  // (see SplitByClasses), in the same pass.
   classes.joined.resize(cells.connectivity.size());
   if (withSteps)
   {
@@ -177,46 +179,62 @@ void ClassifyEdges(const PolygonTopology& topology,
   {
     classes.step.clear();
   }
-  Buffer<std::uint8_t>& joined = classes.joined;
+  EdgeClass* joined = classes.joined.data();
   TopologyIndex* step = withSteps ? classes.step.data() : nullptr;
+  // A cell without a normal has (0, 0, 0): its dot product 0 is not above a
+  // non-negative cosine, so only a feature angle above 90 degrees reads the
+  // flags.
+  const bool positiveCosine = cosAngle >= 0.0;
+  const Vec3<N>* normals = faceNormals.data();
+  const std::uint8_t* flags = degenerate.data();
+  const bool triangles = topology.AllTriangles();
   ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
     {
+      const double cosine = cosAngle;
+      // Half-edge h of cell c, whose normal is n.
+      const auto classify = [&](std::size_t c, const glm::dvec3& n, bool flat, std::int64_t h)
+      {
+        const std::int64_t twin = topology.Twin(h);
+        bool smooth = false;
+        if (twin >= 0)
+        {
+          const std::size_t other = triangles ? static_cast<std::size_t>(twin) / 3
+                                              : static_cast<std::size_t>(topology.CornerCell(twin));
+          smooth = (glm::dot(n, glm::dvec3(normals[other])) > cosine) &
+            (positiveCosine || (!flat && !flags[other]));
+        }
+        else
+        {
+          const std::int64_t edge = topology.CornerEdge(h);
+          smooth = edge >= 0 && topology.EdgeCellCount(static_cast<std::size_t>(edge)) == 2 &&
+            smoothPair(static_cast<std::int64_t>(c),
+              topology.OtherCell(static_cast<std::size_t>(edge), static_cast<std::int64_t>(c)));
+        }
+        joined[static_cast<std::size_t>(h)] = smooth ? EdgeClass::Joins : EdgeClass::Separates;
+        if (step)
+        {
+          step[static_cast<std::size_t>(topology.NextCorner(h))] =
+            smooth && twin >= 0 && topology.TwinAgrees(h) ? static_cast<TopologyIndex>(twin)
+                                                          : TopologyIndex(-1);
+        }
+      };
       for (std::size_t c = begin; c < end; ++c)
       {
+        const bool flat = flags[c] != 0;
+        const glm::dvec3 n(normals[c]);
+        if (triangles)
+        {
+          const auto h = static_cast<std::int64_t>(3 * c);
+          classify(c, n, flat, h);
+          classify(c, n, flat, h + 1);
+          classify(c, n, flat, h + 2);
+          continue;
+        }
         for (std::int64_t h = cells.offsets[c]; h < cells.offsets[c + 1]; ++h)
         {
-          const std::int64_t twin = topology.Twin(h);
-          if (twin >= 0 && twin < h)
-          {
-            continue; // written by the twin
-          }
-          if (twin < 0)
-          {
-            const std::int64_t edge = topology.CornerEdge(h);
-            const bool manifold =
-              edge >= 0 && topology.EdgeCellCount(static_cast<std::size_t>(edge)) == 2;
-            joined[static_cast<std::size_t>(h)] = manifold &&
-              smoothPair(static_cast<std::int64_t>(c),
-                topology.OtherCell(static_cast<std::size_t>(edge), static_cast<std::int64_t>(c)));
-            if (step)
-            {
-              step[static_cast<std::size_t>(topology.NextCorner(h))] = TopologyIndex(-1);
-            }
-            continue;
-          }
-          const bool smooth = smoothPair(static_cast<std::int64_t>(c), topology.CornerCell(twin));
-          joined[static_cast<std::size_t>(h)] = smooth;
-          joined[static_cast<std::size_t>(twin)] = smooth;
-          if (step)
-          {
-            const bool walk = smooth && topology.TwinAgrees(h);
-            step[static_cast<std::size_t>(topology.NextCorner(h))] =
-              walk ? static_cast<TopologyIndex>(twin) : TopologyIndex(-1);
-            step[static_cast<std::size_t>(topology.NextCorner(twin))] =
-              walk ? static_cast<TopologyIndex>(h) : TopologyIndex(-1);
-          }
+          classify(c, n, flat, h);
         }
       }
     });
@@ -228,7 +246,7 @@ void FanSteps(const PolygonTopology& topology,
   unsigned threads)
 {
   const std::size_t corners = topology.Cells().connectivity.size();
-  const std::uint8_t* joined = classes.joined.data();
+  const EdgeClass* joined = classes.joined.data();
   step.resize(corners);
   ParallelRanges(corners,
     ResolveThreads(threads, corners),
@@ -238,7 +256,8 @@ void FanSteps(const PolygonTopology& topology,
       {
         const std::int64_t h = topology.PreviousCorner(static_cast<std::int64_t>(k));
         const std::int64_t twin = topology.Twin(h);
-        step[k] = twin >= 0 && joined[static_cast<std::size_t>(h)] && topology.TwinAgrees(h)
+        step[k] = twin >= 0 && joined[static_cast<std::size_t>(h)] == EdgeClass::Joins &&
+            topology.TwinAgrees(h)
           ? static_cast<TopologyIndex>(twin)
           : TopologyIndex(-1);
       }
@@ -248,8 +267,8 @@ void FanSteps(const PolygonTopology& topology,
 bool SameClasses(const EdgeClasses& a, const EdgeClasses& b) noexcept
 {
   return a.degenerate.size() == b.degenerate.size() && a.joined.size() == b.joined.size() &&
-    std::equal(a.degenerate.begin(), a.degenerate.end(), b.degenerate.begin()) &&
-    std::equal(a.joined.begin(), a.joined.end(), b.joined.begin());
+    std::memcmp(a.degenerate.data(), b.degenerate.data(), a.degenerate.size()) == 0 &&
+    std::memcmp(a.joined.data(), b.joined.data(), a.joined.size() * sizeof(EdgeClass)) == 0;
 }
 
 SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
@@ -262,7 +281,7 @@ SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
   const PolygonCells& cells = topology.Cells();
   const unsigned nThreads = ResolveThreads(threads, cells.connectivity.size());
   const std::uint8_t* degenerate = classes.degenerate.data();
-  const std::uint8_t* joined = classes.joined.data();
+  const EdgeClass* joined = classes.joined.data();
   // The fan steps (ClassifyEdges makes them when asked).
   Buffer<TopologyIndex> ownSteps;
   const TopologyIndex* step = classes.step.data();
@@ -275,7 +294,7 @@ SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
   // edge), else -1.
   const auto joins = [&](std::int64_t h, std::int64_t cell) -> std::int64_t
   {
-    if (!joined[static_cast<std::size_t>(h)])
+    if (joined[static_cast<std::size_t>(h)] != EdgeClass::Joins)
     {
       return -1;
     }

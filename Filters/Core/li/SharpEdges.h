@@ -68,13 +68,21 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
  * cells and the same classes split alike (a deforming mesh whose edges keep
  * their class reuses its split: SameClasses).
  */
+/// The class of a half-edge's edge (a byte that, unlike a char, aliases no
+/// other data, so the classification loop keeps its loads in registers).
+enum class EdgeClass : std::uint8_t
+{
+  Separates = 0, ///< sharp, boundary, non-manifold, or a cell without a normal
+  Joins = 1      ///< manifold and smooth: its two cells are in one region
+};
+
 struct EdgeClasses
 {
   /// Per cell: 1 when its normal is (0, 0, 0) (it neither joins nor splits).
   Buffer<std::uint8_t> degenerate;
   /// Per half-edge: 1 when its edge is manifold and joins its two cells, both
   /// with a normal, at an angle below the feature angle.
-  Buffer<std::uint8_t> joined;
+  Buffer<EdgeClass> joined;
   /// Per corner, optional: the step around a smooth fan (the twin of the
   /// half-edge arriving at the corner when its two cells join and agree in
   /// orientation, else -1). Empty: SplitByClasses makes it.
