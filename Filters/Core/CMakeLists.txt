@@ -7,7 +7,9 @@ add_library(LocalIlluminationCore
   li/PhongShading.cxx
   li/PointNormals.cxx
   li/ReflectionVectors.cxx
-  li/SharpEdges.cxx)
+  li/SeamExchange.cxx
+  li/SharpEdges.cxx
+  li/SurfaceNormals.cxx)
 # The reflection pass's tile loops (sqrt, division, selects) vectorize only
 # without errno for sqrt and without the assumption that FP exceptions are
 # observed; neither flag changes a result (IEEE rounding is kept). No FMA

@@ -2,12 +2,13 @@
 #include "vtkSurfaceNormals.h"
 
 #include "ArrayRecycler.h"
+#include "ControllerCommunicator.h"
 #include "NormalsOutput.h"
-#include "SeamExchange.h"
 #include "VtkCompatibility.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDoubleArray.h"
@@ -28,17 +29,14 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "li/Memory.h"
-#include "li/MeshTopology.h"
-#include "li/Orientation.h"
 #include "li/Parallel.h"
-#include "li/SharpEdges.h"
-#include "li/PointNormals.h"
+#include "li/SurfaceNormals.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <functional>
+#include <memory>
+#include <sstream>
 #include <type_traits>
 #include <vector>
 
@@ -74,6 +72,39 @@ li::PolygonCells ViewCells(vtkCellArray* array,
   return { offsets, connectivity };
 }
 
+/// What the topology of a cell array reads: its storage's buffers, by
+/// address and size (a buffer reallocated without Modified() differs).
+struct StorageKey
+{
+  const void* offsets = nullptr;
+  const void* connectivity = nullptr;
+  vtkIdType offsetValues = 0;
+  vtkIdType connectivityValues = 0;
+  bool is64 = false;
+  bool operator==(const StorageKey& o) const
+  {
+    return this->offsets == o.offsets && this->connectivity == o.connectivity &&
+      this->offsetValues == o.offsetValues && this->connectivityValues == o.connectivityValues &&
+      this->is64 == o.is64;
+  }
+};
+
+StorageKey KeyOf(vtkCellArray* array)
+{
+  StorageKey key;
+  if (array)
+  {
+    vtkDataArray* o = array->GetOffsetsArray();
+    vtkDataArray* c = array->GetConnectivityArray();
+    key.offsets = o->GetVoidPointer(0);
+    key.connectivity = c->GetVoidPointer(0);
+    key.offsetValues = o->GetNumberOfValues();
+    key.connectivityValues = c->GetNumberOfValues();
+    key.is64 = array->IsStorage64Bit();
+  }
+  return key;
+}
+
 /// A new 64-bit id array holding a copy of `values` (huge pages from 2 MiB).
 vtkSmartPointer<vtkDataArray> NewIdArray(li::Span<const std::int64_t> values, unsigned threads)
 {
@@ -100,37 +131,6 @@ li::Span<li::Vec3<T>> Vectors(vtkDataArray* array)
   auto* typed = ArrayOf<T>::FastDownCast(array);
   return { reinterpret_cast<li::Vec3<T>*>(typed->GetPointer(0)),
     static_cast<std::size_t>(typed->GetNumberOfTuples()) };
-}
-
-template<typename T>
-li::Span<const T> AsConst(li::Span<T> span)
-{
-  return { span.data(), span.size() };
-}
-
-/// A new xyz array of n tuples (huge pages from 2 MiB: its first touch is cheap).
-template<typename T>
-vtkSmartPointer<vtkDataArray> NewVectors(vtkIdType n, const char* name)
-{
-  return li::vtk::detail::ArrayRecycler::NewArray(
-    std::is_same<T, float>::value ? VTK_FLOAT : VTK_DOUBLE, name, 3, n);
-}
-
-vtkSmartPointer<vtkUnsignedCharArray> NewMask(vtkIdType n)
-{
-  auto mask = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  mask->SetName("InvalidNormals");
-  mask->SetNumberOfTuples(n);
-  return mask;
-}
-
-/// valid -> mask of invalid, in place.
-void InvertMask(li::Span<std::uint8_t> mask)
-{
-  for (auto& v : mask)
-  {
-    v = v ? 0 : 1;
-  }
 }
 
 li::NormalWeighting Weighting(int mode)
@@ -179,7 +179,7 @@ vtkSmartPointer<vtkPoints> FloatOrDoublePoints(vtkPolyData* input)
  */
 void GatherPointData(vtkPointData* in,
   vtkPointData* out,
-  const li::Buffer<std::int64_t>& originalPoint,
+  li::Span<const std::int64_t> originalPoint,
   unsigned threads)
 {
   const auto n = static_cast<vtkIdType>(originalPoint.size());
@@ -280,412 +280,184 @@ void CopyCellData(vtkPolyData* input,
 }
 
 /**
- * The cells of one block and what depends on them alone: the edge structure
- * and the Consistency result. Kept between executions while the block's cell
- * arrays are the same objects with the same modification times (and the
- * number of points is the same); recomputed otherwise.
+ * Where li::SurfaceNormals writes for a VTK output: VTK arrays (64-byte
+ * aligned, huge pages from 2 MiB), cell arrays with zeros for the vertices and
+ * lines before the polygons; progress and abort through the filter.
  */
-struct BlockTopology
+template<typename P, typename N>
+class VtkOutput : public li::SurfaceNormalsOutput<P, N>
 {
-  // The key.
+public:
+  VtkOutput(vtkAlgorithm* filter, vtkIdType firstPoly, double begin, double end)
+    : Filter(filter)
+    , FirstPoly(firstPoly)
+    , Begin(begin)
+    , End(end)
+  {
+  }
+
+  li::Span<li::Vec3<P>> Points(std::size_t n) override
+  {
+    vtkSmartPointer<vtkDataArray> data = NewVectors<P>(n, nullptr);
+    if (!data)
+    {
+      return {};
+    }
+    this->points = vtkSmartPointer<vtkPoints>::New();
+    this->points->SetData(data);
+    return Vectors<P>(data);
+  }
+  li::Span<li::Vec3<N>> PointNormals(std::size_t n) override
+  {
+    this->pointNormals = NewVectors<N>(n, "Normals");
+    return this->pointNormals ? Vectors<N>(this->pointNormals) : li::Span<li::Vec3<N>>();
+  }
+  li::Span<li::Vec3<N>> CellNormals(std::size_t n) override
+  {
+    this->cellNormals = NewVectors<N>(static_cast<std::size_t>(this->FirstPoly) + n, "Normals");
+    if (!this->cellNormals)
+    {
+      return {};
+    }
+    const li::Span<li::Vec3<N>> all = Vectors<N>(this->cellNormals);
+    std::fill(all.begin(), all.begin() + this->FirstPoly, li::Vec3<N>(N(0)));
+    return { all.data() + this->FirstPoly, n };
+  }
+  li::Span<std::uint8_t> InvalidPoints(std::size_t n) override
+  {
+    this->pointMask = NewMask(static_cast<vtkIdType>(n));
+    return { this->pointMask->GetPointer(0), n };
+  }
+  li::Span<std::uint8_t> InvalidCells(std::size_t n) override
+  {
+    this->cellMask = NewMask(this->FirstPoly + static_cast<vtkIdType>(n));
+    std::fill(this->cellMask->GetPointer(0), this->cellMask->GetPointer(0) + this->FirstPoly, 0);
+    return { this->cellMask->GetPointer(0) + this->FirstPoly, n };
+  }
+  bool Progress(double fraction) override
+  {
+    this->Filter->UpdateProgress(this->Begin + fraction * (this->End - this->Begin));
+    return !li::vtk::CheckAbort(this->Filter);
+  }
+
+  vtkSmartPointer<vtkPoints> points; ///< when the split added points
+  vtkSmartPointer<vtkDataArray> pointNormals;
+  vtkSmartPointer<vtkDataArray> cellNormals;
+  vtkSmartPointer<vtkUnsignedCharArray> pointMask;
+  vtkSmartPointer<vtkUnsignedCharArray> cellMask;
+
+private:
+  template<typename T>
+  static vtkSmartPointer<vtkDataArray> NewVectors(std::size_t n, const char* name)
+  {
+    return li::vtk::detail::ArrayRecycler::NewArray(
+      std::is_same<T, float>::value ? VTK_FLOAT : VTK_DOUBLE, name, 3, static_cast<vtkIdType>(n));
+  }
+  static vtkSmartPointer<vtkUnsignedCharArray> NewMask(vtkIdType n)
+  {
+    auto mask = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    mask->SetName("InvalidNormals");
+    mask->SetNumberOfTuples(n);
+    return mask;
+  }
+
+  vtkAlgorithm* Filter;
+  vtkIdType FirstPoly;
+  double Begin;
+  double End;
+};
+} // namespace
+
+/**
+ * The cells of one block and what depends on them alone (the core's
+ * li::SurfaceNormalsTopology), kept between executions while the block's
+ * polygon and strip cell arrays are the same objects with the same
+ * modification times and the same storage buffers (address and size: a
+ * buffer reallocated without Modified() is a new key, so the topology never
+ * reads memory the input gave back), and the number of points is the same.
+ */
+struct vtkSurfaceNormals::Block
+{
   vtkSmartPointer<vtkCellArray> polys; ///< held, so that its identity stays unique
   vtkSmartPointer<vtkCellArray> strips;
   vtkMTimeType polysTime = 0;
   vtkMTimeType stripsTime = 0;
+  StorageKey polysStorage;
+  StorageKey stripsStorage;
   vtkIdType numberOfPoints = -1;
 
   // The polygons: the input's (viewed, or converted from 32-bit), then the
   // triangles of its strips.
   std::vector<std::int64_t> ownOffsets;
   std::vector<std::int64_t> ownConnectivity;
-  li::PolygonCells cells;
   std::vector<vtkIdType> stripOfTriangle; ///< output polygon - polygons -> input strip
-
-  bool hasTopology = false;
-  li::PolygonTopology topology;
-
-  // OrientConsistently's result, for NonManifoldTraversal == traversal.
-  int traversal = -1; ///< -1: not computed
-  std::vector<std::uint8_t> reversed;
-  std::vector<std::int64_t> component;
-  li::OrientationStatistics orientation;
+  li::SurfaceNormalsTopology topology;
+  /// The output polygons of the last execution, for the core's cellsVersion.
+  vtkSmartPointer<vtkCellArray> outputPolys;
+  std::uint64_t outputVersion = 0;
 
   bool Matches(vtkPolyData* input) const
   {
     const auto time = [](vtkCellArray* a) { return a ? a->GetMTime() : 0; };
     return this->numberOfPoints == input->GetNumberOfPoints() && this->polys == input->GetPolys() &&
       this->strips == input->GetStrips() && this->polysTime == time(input->GetPolys()) &&
-      this->stripsTime == time(input->GetStrips());
+      this->stripsTime == time(input->GetStrips()) &&
+      this->polysStorage == KeyOf(input->GetPolys()) &&
+      this->stripsStorage == KeyOf(input->GetStrips());
   }
 
-  /// A new key: the input's cells, viewed; no topology, no orientation.
+  /// A new key: the input's cells, viewed.
   void Reset(vtkPolyData* input)
   {
     this->polys = input->GetPolys();
     this->strips = input->GetStrips();
     this->polysTime = this->polys ? this->polys->GetMTime() : 0;
     this->stripsTime = this->strips ? this->strips->GetMTime() : 0;
+    this->polysStorage = KeyOf(this->polys);
+    this->stripsStorage = KeyOf(this->strips);
     this->numberOfPoints = input->GetNumberOfPoints();
-    this->hasTopology = false;
-    this->traversal = -1;
+    this->outputPolys = nullptr;
     this->stripOfTriangle.clear();
-    this->cells = ViewCells(this->polys, this->ownOffsets, this->ownConnectivity);
+    li::PolygonCells cells = ViewCells(this->polys, this->ownOffsets, this->ownConnectivity);
     const vtkIdType numStrips = input->GetNumberOfStrips();
-    if (numStrips == 0)
+    if (numStrips > 0)
     {
-      return;
+      if (this->ownOffsets.empty())
+      {
+        this->ownOffsets.assign(cells.offsets.begin(), cells.offsets.end());
+        this->ownConnectivity.assign(cells.connectivity.begin(), cells.connectivity.end());
+      }
+      std::vector<std::int64_t> stripOffsets;
+      std::vector<std::int64_t> stripConnectivity;
+      const li::PolygonCells strips = ViewCells(this->strips, stripOffsets, stripConnectivity);
+      li::AppendStripTriangles(strips, this->ownOffsets, this->ownConnectivity);
+      for (vtkIdType s = 0; s < numStrips; ++s)
+      {
+        const std::int64_t n = strips.offsets[s + 1] - strips.offsets[s];
+        this->stripOfTriangle.insert(this->stripOfTriangle.end(),
+          static_cast<std::size_t>(std::max<std::int64_t>(n - 2, 0)),
+          s);
+      }
+      cells = { this->ownOffsets, this->ownConnectivity };
     }
-    if (this->ownOffsets.empty())
+    this->topology.Reset(static_cast<std::size_t>(this->numberOfPoints), cells);
+  }
+
+  /// Makes the block's key the input's; true when the topology is reused.
+  bool Update(vtkPolyData* input)
+  {
+    if (this->Matches(input))
     {
-      this->ownOffsets.assign(this->cells.offsets.begin(), this->cells.offsets.end());
-      this->ownConnectivity.assign(
-        this->cells.connectivity.begin(), this->cells.connectivity.end());
+      return true;
     }
-    std::vector<std::int64_t> stripOffsets;
-    std::vector<std::int64_t> stripConnectivity;
-    const li::PolygonCells strips = ViewCells(this->strips, stripOffsets, stripConnectivity);
-    li::AppendStripTriangles(strips, this->ownOffsets, this->ownConnectivity);
-    for (vtkIdType s = 0; s < numStrips; ++s)
-    {
-      const std::int64_t n = strips.offsets[s + 1] - strips.offsets[s];
-      this->stripOfTriangle.insert(
-        this->stripOfTriangle.end(), static_cast<std::size_t>(std::max<std::int64_t>(n - 2, 0)), s);
-    }
-    this->cells = { this->ownOffsets, this->ownConnectivity };
+    this->Reset(input);
+    return false;
   }
 };
-
-/// The settings of one execution, read from the filter.
-struct Settings
-{
-  li::NormalWeighting weighting;
-  bool pointNormals;
-  bool cellNormals;
-  bool splitting;
-  double featureAngle;
-  bool consistency;
-  bool autoOrient;
-  bool flip;
-  bool nonManifoldTraversal;
-  bool reportInvalid;
-  unsigned threads; ///< resolved
-};
-
-/// What the stages of one block's execution produce.
-struct BlockResult
-{
-  vtkSmartPointer<vtkPoints> points;
-  vtkSmartPointer<vtkCellArray> polys;
-  vtkSmartPointer<vtkDataArray> cellNormals;
-  vtkSmartPointer<vtkDataArray> pointNormals;
-  vtkSmartPointer<vtkUnsignedCharArray> cellMask;
-  vtkSmartPointer<vtkUnsignedCharArray> pointMask;
-  li::Buffer<std::int64_t> originalPoint; ///< split point -> input point, empty if none
-  std::size_t reversedCells = 0;
-  bool outOfMemory = false; ///< an output array could not be allocated
-  li::NormalsStatistics faceStatistics;
-  li::NormalsStatistics pointStatistics;
-};
-
-/**
- * The stages of one block: orientation, polygon normals, splitting, point
- * normals. `progress(f)` reports and returns false when the user aborted.
- */
-template<typename P, typename N>
-class BlockStages
-{
-public:
-  BlockStages(const Settings& settings,
-    BlockTopology& cache,
-    vtkPolyData* input,
-    vtkPoints* points,
-    li::NormalsWorkspace& workspace,
-    li::Buffer<std::int64_t>& scratch,
-    const std::function<bool(double)>& progress)
-    : S(settings)
-    , Cache(cache)
-    , Input(input)
-    , InputPoints(points)
-    , Workspace(workspace)
-    , Oriented(scratch)
-    , Progress(progress)
-  {
-    if (points)
-    {
-      this->Points = AsConst(Vectors<P>(points->GetData()));
-    }
-  }
-
-  /// Runs every stage; false when aborted.
-  bool Run(BlockResult& result)
-  {
-    const std::size_t numPolys = this->Cache.cells.Size();
-    this->FirstPoly = this->Input->GetNumberOfVerts() + this->Input->GetNumberOfLines();
-    result.points = this->InputPoints;
-    const bool wantSplit = this->S.splitting && this->S.pointNormals && numPolys > 0;
-    const bool wantOrientation = (this->S.consistency || this->S.autoOrient) && numPolys > 0;
-    if ((wantSplit || wantOrientation) && !this->Cache.hasTopology)
-    {
-      this->Cache.topology.Build(this->Points.size(), this->Cache.cells, this->S.threads);
-      this->Cache.hasTopology = true;
-    }
-    const li::PolygonCells oriented = this->Orient(wantOrientation, result);
-    if (!this->Progress(0.25))
-    {
-      return false;
-    }
-    li::Span<const li::Vec3<N>> faceNormals = this->PolygonNormals(oriented, wantSplit, result);
-    if (result.outOfMemory || !this->Progress(0.45))
-    {
-      return false;
-    }
-    li::PolygonCells outCells = oriented;
-    li::Span<const li::Vec3<P>> finalPoints = this->Points;
-    li::SharpEdgeSplit split;
-    if (wantSplit)
-    {
-      split = li::SplitSharpEdges<N>(this->Cache.topology,
-        oriented.connectivity,
-        faceNormals,
-        this->S.featureAngle,
-        this->S.threads);
-      if (split.addedPoints > 0)
-      {
-        outCells.connectivity = split.connectivity;
-        finalPoints = this->GatherPoints(split.originalPoint, result);
-        result.originalPoint = std::move(split.originalPoint);
-      }
-    }
-    result.polys = this->OutputPolys(outCells);
-    if (!result.polys)
-    {
-      result.outOfMemory = true;
-      return false;
-    }
-    if (!this->Progress(0.6))
-    {
-      return false;
-    }
-    this->PointNormals(finalPoints, outCells, result);
-    result.outOfMemory = result.outOfMemory || (this->S.pointNormals && !result.pointNormals);
-    return !result.outOfMemory;
-  }
-
-private:
-  /// The cells oriented by Consistency / AutoOrientNormals / FlipNormals.
-  li::PolygonCells Orient(bool wantOrientation, BlockResult& result)
-  {
-    BlockTopology& c = this->Cache;
-    const std::size_t numPolys = c.cells.Size();
-    li::Span<const std::uint8_t> reversed;
-    std::vector<std::uint8_t> pieces; // AutoOrient's flags (they depend on the points)
-    if (wantOrientation)
-    {
-      // The traversal depends on the cells alone: kept in the cache.
-      const int traversal = this->S.nonManifoldTraversal ? 1 : 0;
-      const bool stale = c.traversal != traversal;
-      if (stale)
-      {
-        c.traversal = traversal;
-        c.reversed.assign(numPolys, 0);
-        c.component.clear();
-        c.orientation = {};
-      }
-      // The traversal runs when AutoOrient needs its pieces, or when the
-      // cells need reversing; an oriented mesh is told by one parallel pass.
-      const bool needPieces = this->S.autoOrient && c.component.size() != numPolys;
-      if (needPieces ||
-        (stale && !li::IsConsistentlyOriented(c.topology, this->S.nonManifoldTraversal)))
-      {
-        c.component.resize(numPolys);
-        c.orientation =
-          li::OrientConsistently(c.topology, this->S.nonManifoldTraversal, c.reversed, c.component);
-      }
-      reversed = c.reversed;
-      if (this->S.autoOrient)
-      {
-        pieces = c.reversed;
-        li::OrientPieces<P>(this->Points, c.topology, c.component, c.orientation, pieces);
-        reversed = pieces;
-      }
-    }
-    std::vector<std::uint8_t> flipped;
-    if (this->S.flip && numPolys > 0)
-    {
-      flipped.assign(numPolys, 1);
-      for (std::size_t i = 0; i < reversed.size(); ++i)
-      {
-        flipped[i] = reversed[i] ^ 1;
-      }
-      reversed = flipped;
-    }
-    result.reversedCells =
-      static_cast<std::size_t>(std::count(reversed.begin(), reversed.end(), std::uint8_t(1)));
-    li::PolygonCells oriented = c.cells;
-    if (result.reversedCells > 0)
-    {
-      this->Oriented.resize(c.cells.connectivity.size());
-      li::ReverseCells(c.cells, reversed, this->Oriented, this->S.threads);
-      oriented.connectivity = this->Oriented;
-    }
-    return oriented;
-  }
-
-  /// Unit polygon normals: the output's cell normals, or scratch for Splitting.
-  li::Span<const li::Vec3<N>> PolygonNormals(const li::PolygonCells& oriented,
-    bool wantSplit,
-    BlockResult& result)
-  {
-    const auto numPolys = static_cast<vtkIdType>(oriented.Size());
-    li::Span<li::Vec3<N>> normals;
-    if (this->S.cellNormals)
-    {
-      result.cellNormals = NewVectors<N>(this->FirstPoly + numPolys, "Normals");
-      if (!result.cellNormals)
-      {
-        result.outOfMemory = true;
-        return {};
-      }
-      li::Span<li::Vec3<N>> all = Vectors<N>(result.cellNormals);
-      std::fill(all.begin(), all.begin() + this->FirstPoly, li::Vec3<N>(N(0)));
-      normals = { all.data() + this->FirstPoly, static_cast<std::size_t>(numPolys) };
-    }
-    else if (wantSplit)
-    {
-      this->OwnFaceNormals.resize(static_cast<std::size_t>(numPolys));
-      normals = this->OwnFaceNormals;
-    }
-    else
-    {
-      return {};
-    }
-    li::Span<std::uint8_t> faceValid;
-    if (this->S.reportInvalid && this->S.cellNormals)
-    {
-      result.cellMask = NewMask(this->FirstPoly + numPolys);
-      std::fill(result.cellMask->GetPointer(0),
-        result.cellMask->GetPointer(0) + this->FirstPoly + numPolys,
-        0);
-      faceValid = { result.cellMask->GetPointer(0) + this->FirstPoly,
-        static_cast<std::size_t>(numPolys) };
-    }
-    result.faceStatistics =
-      li::FaceNormals<P, N>(this->Points, oriented, normals, this->S.threads, faceValid);
-    InvertMask(faceValid);
-    return AsConst(normals);
-  }
-
-  /// The coordinates of the split points.
-  li::Span<const li::Vec3<P>> GatherPoints(const li::Buffer<std::int64_t>& originalPoint,
-    BlockResult& result)
-  {
-    result.points = vtkSmartPointer<vtkPoints>::New();
-    result.points->SetDataType(this->InputPoints->GetDataType());
-    result.points->SetNumberOfPoints(static_cast<vtkIdType>(originalPoint.size()));
-    li::Span<li::Vec3<P>> gathered = Vectors<P>(result.points->GetData());
-    li::ParallelRanges(gathered.size(),
-      this->S.threads,
-      [&](unsigned, std::size_t begin, std::size_t end)
-      {
-        for (std::size_t i = begin; i < end; ++i)
-        {
-          gathered[i] = this->Points[static_cast<std::size_t>(originalPoint[i])];
-        }
-      });
-    return AsConst(gathered);
-  }
-
-  /// The output polygons: the input's cell array when nothing changed, else
-  /// new connectivity (sharing the input's 64-bit offsets when it can).
-  vtkSmartPointer<vtkCellArray> OutputPolys(const li::PolygonCells& outCells)
-  {
-    vtkCellArray* inputPolys = this->Input->GetPolys();
-    const bool sameCells = this->Input->GetNumberOfStrips() == 0 &&
-      outCells.connectivity.data() == this->Cache.cells.connectivity.data();
-    if (sameCells)
-    {
-      return inputPolys;
-    }
-    vtkSmartPointer<vtkDataArray> offsets;
-    if (this->Input->GetNumberOfStrips() == 0 && inputPolys->IsStorage64Bit())
-    {
-      offsets = inputPolys->GetOffsetsArray64();
-    }
-    else
-    {
-      offsets = NewIdArray(outCells.offsets, this->S.threads);
-    }
-    vtkSmartPointer<vtkDataArray> connectivity = NewIdArray(outCells.connectivity, this->S.threads);
-    if (!offsets || !connectivity)
-    {
-      return nullptr;
-    }
-    auto polys = vtkSmartPointer<vtkCellArray>::New();
-    polys->SetData(offsets, connectivity);
-    return polys;
-  }
-
-  void PointNormals(li::Span<const li::Vec3<P>> points,
-    const li::PolygonCells& cells,
-    BlockResult& result)
-  {
-    if (!this->S.pointNormals)
-    {
-      return;
-    }
-    const auto n = static_cast<vtkIdType>(points.size());
-    result.pointNormals = NewVectors<N>(n, "Normals");
-    if (!result.pointNormals)
-    {
-      return;
-    }
-    li::Span<std::uint8_t> pointValid;
-    if (this->S.reportInvalid)
-    {
-      result.pointMask = NewMask(n);
-      pointValid = { result.pointMask->GetPointer(0), static_cast<std::size_t>(n) };
-    }
-    li::NormalsOptions options;
-    options.weighting = this->S.weighting;
-    options.doubleAccumulation = true;
-    options.workspace = &this->Workspace;
-    options.threads = this->S.threads;
-    result.pointStatistics =
-      li::PointNormals<P, N>(points, cells, options, Vectors<N>(result.pointNormals), pointValid);
-    InvertMask(pointValid);
-  }
-
-  const Settings& S;
-  BlockTopology& Cache;
-  vtkPolyData* Input;
-  vtkPoints* InputPoints;
-  li::NormalsWorkspace& Workspace;
-  li::Buffer<std::int64_t>& Oriented;
-  const std::function<bool(double)>& Progress;
-  li::Span<const li::Vec3<P>> Points;
-  vtkIdType FirstPoly = 0;
-  li::Buffer<li::Vec3<N>> OwnFaceNormals;
-};
-} // namespace
 
 struct vtkSurfaceNormals::Internals
 {
-  li::NormalsWorkspace Workspace;
-  std::vector<BlockTopology> Blocks;
-  li::Buffer<std::int64_t> Oriented; ///< scratch: the oriented connectivity
-  BlockTopology Seams;               ///< the piece with its ghost layer (not kept)
-};
-
-/// How Execute runs on one block.
-struct vtkSurfaceNormals::Run
-{
-  BlockTopology& cache;
-  /// Consistency and AutoOrientNormals apply (off: the cells come oriented).
-  bool orientation = true;
-  /// Add to NumberOfReusedTopologies, NumberOfReversedCells, NumberOfSplitPoints.
-  bool counters = true;
-  /// Receives the input point of each split output point (untouched if none).
-  li::Buffer<std::int64_t>* originalPoint = nullptr;
+  std::vector<Block> Blocks;
 };
 
 vtkStandardNewMacro(vtkSurfaceNormals);
@@ -752,8 +524,6 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
   this->LastExchangeBytesTotal = 0;
   this->LastExchangeBytesMax = 0;
   this->LastSeamPoints = 0;
-  this->LastSeamNeighbors = 0;
-  this->LastGhostCells = 0;
   vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0], 0);
   vtkDataObject* outputObject = vtkDataObject::GetData(outputVector, 0);
 
@@ -766,14 +536,12 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
       return 0;
     }
     this->Internal->Blocks.resize(1);
-    vtkInformation* outInfo = outputVector->GetInformationObject(0);
     using SDDP = vtkStreamingDemandDrivenPipeline;
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
     const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
       ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
       : 1;
-    Run run{ this->Internal->Blocks[0] };
-    const int seams = this->ExecuteWithSeams(input, output, pieces);
-    const bool ok = seams < 0 ? this->Execute(input, output, run, 0.0, 1.0) : seams > 0;
+    const bool ok = this->Execute(input, output, this->Internal->Blocks[0], 0.0, 1.0, pieces);
     this->UpdateProgress(1.0);
     return ok ? 1 : 0;
   }
@@ -816,8 +584,7 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
     vtkNew<vtkPolyData> result;
     const double begin = static_cast<double>(block) / static_cast<double>(blocks);
     const double end = static_cast<double>(block + 1) / static_cast<double>(blocks);
-    Run run{ this->Internal->Blocks[block] };
-    if (!this->Execute(polyData, result, run, begin, end))
+    if (!this->Execute(polyData, result, this->Internal->Blocks[block], begin, end, 1))
     {
       return 0;
     }
@@ -831,250 +598,15 @@ int vtkSurfaceNormals::RequestData(vtkInformation*,
   return 1;
 }
 
-bool vtkSurfaceNormals::Execute(vtkPolyData* input,
-  vtkPolyData* output,
-  Run& run,
-  double progressBegin,
-  double progressEnd)
+bool vtkSurfaceNormals::SeamsApply(vtkPolyData* input, int pieces)
 {
-  if (!this->ComputePointNormals && !this->ComputeCellNormals)
-  {
-    output->ShallowCopy(input);
-    return true;
-  }
-  const std::function<bool(double)> progress = [&](double f)
-  {
-    this->UpdateProgress(progressBegin + f * (progressEnd - progressBegin));
-    return !li::vtk::CheckAbort(this);
-  };
-
-  // --- Input: points as float or double, the polygons (cached with the topology)
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  const vtkIdType numVerts = input->GetNumberOfVerts();
-  const vtkIdType numLines = input->GetNumberOfLines();
-  const vtkIdType firstPoly = numVerts + numLines;
-  vtkSmartPointer<vtkPoints> points = FloatOrDoublePoints(input);
-  BlockTopology& cache = run.cache;
-  if (cache.Matches(input))
-  {
-    this->NumberOfReusedTopologies += run.counters ? 1 : 0;
-  }
-  else
-  {
-    cache.Reset(input);
-  }
-  const auto numOutPolys = static_cast<vtkIdType>(cache.cells.Size());
-  const vtkIdType numOutCells = firstPoly + numOutPolys;
-  if (numPoints == 0 && numOutCells == 0)
-  {
-    vtkWarningMacro("The input is empty (no points, no cells): the output is empty.");
-  }
-  else if (numOutPolys == 0)
-  {
-    vtkWarningMacro("The input has no polygons or triangle strips ("
-      << numPoints << " points, " << numVerts << " vertices, " << numLines
-      << " lines): there is no surface to take normals of; every \"Normals\" tuple is (0, 0, 0).");
-  }
-
-  const bool orientation = run.orientation && (this->Consistency || this->AutoOrientNormals);
-  const bool wantTopology =
-    numOutPolys > 0 && ((this->Splitting && this->ComputePointNormals) || orientation);
-  if (wantTopology && !li::PolygonTopology::Fits(static_cast<std::size_t>(numPoints), cache.cells))
-  {
-    vtkErrorMacro("The mesh has " << numPoints << " points and " << cache.cells.connectivity.size()
-                                  << " polygon corners: Splitting, Consistency and "
-                                     "AutoOrientNormals handle fewer than 2^30 of each. Turn "
-                                     "them off for this mesh.");
-    return false;
-  }
-
-  // --- Stages: orientation, polygon normals, splitting, point normals
-  Settings settings;
-  settings.weighting = Weighting(this->WeightingMode);
-  settings.pointNormals = this->ComputePointNormals;
-  settings.cellNormals = this->ComputeCellNormals;
-  settings.splitting = this->Splitting;
-  settings.featureAngle = this->FeatureAngle;
-  settings.consistency = run.orientation && this->Consistency;
-  settings.autoOrient = run.orientation && this->AutoOrientNormals;
-  settings.flip = this->FlipNormals;
-  settings.nonManifoldTraversal = this->NonManifoldTraversal;
-  settings.reportInvalid = this->ReportInvalid;
-  // One thread count for every stage (li::ResolveThreads: vtkSMPTools'
-  // budget, one thread per li::kItemsPerThread polygons).
-  settings.threads = li::ResolveThreads(static_cast<unsigned>(this->NumberOfThreads),
-    static_cast<std::size_t>(numOutPolys),
-    static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
-  const bool doublePoints = points && points->GetDataType() == VTK_DOUBLE;
-  const bool doubleNormals = this->OutputPrecision == DOUBLE_PRECISION ||
-    (this->OutputPrecision == DEFAULT_PRECISION && doublePoints);
-  BlockResult result;
-  const auto runStages = [&](auto pointTag, auto normalTag)
-  {
-    using P = decltype(pointTag);
-    using N = decltype(normalTag);
-    BlockStages<P, N> stages(settings,
-      cache,
-      input,
-      points,
-      this->Internal->Workspace,
-      this->Internal->Oriented,
-      progress);
-    return stages.Run(result);
-  };
-  const bool ok = doublePoints
-    ? (doubleNormals ? runStages(double{}, double{}) : runStages(double{}, float{}))
-    : (doubleNormals ? runStages(float{}, double{}) : runStages(float{}, float{}));
-  if (result.outOfMemory)
-  {
-    vtkErrorMacro("Out of memory: an output array of " << numPoints << " points or " << numOutCells
-                                                       << " cells failed.");
-    return false;
-  }
-  if (!ok)
-  {
-    return true; // aborted: the output stays empty
-  }
-  progress(0.85);
-
-  // --- Output: geometry, the input's arrays, the normals
-  output->SetPoints(result.points);
-  output->SetVerts(input->GetVerts());
-  output->SetLines(input->GetLines());
-  if (numOutPolys > 0)
-  {
-    output->SetPolys(result.polys);
-  }
-  output->GetFieldData()->PassData(input->GetFieldData());
-  vtkPointData* outPD = output->GetPointData();
-  if (result.originalPoint.empty())
-  {
-    outPD->PassData(input->GetPointData());
-  }
-  else
-  {
-    GatherPointData(input->GetPointData(), outPD, result.originalPoint, settings.threads);
-    if (run.counters)
-    {
-      this->NumberOfSplitPoints += static_cast<vtkIdType>(result.originalPoint.size()) - numPoints;
-    }
-    if (run.originalPoint)
-    {
-      *run.originalPoint = std::move(result.originalPoint);
-    }
-  }
-  vtkCellData* outCD = output->GetCellData();
-  CopyCellData(input, outCD, cache.stripOfTriangle);
-  if (result.pointNormals)
-  {
-    li::vtk::detail::SetNormalsKeepingPrevious(outPD, result.pointNormals);
-    if (result.pointMask)
-    {
-      outPD->AddArray(result.pointMask);
-    }
-  }
-  if (result.cellNormals)
-  {
-    li::vtk::detail::SetNormalsKeepingPrevious(outCD, result.cellNormals);
-    if (result.cellMask)
-    {
-      outCD->AddArray(result.cellMask);
-    }
-  }
-
-  // --- Report
-  if (run.counters)
-  {
-    this->NumberOfReversedCells += static_cast<vtkIdType>(result.reversedCells);
-  }
-  const li::NormalsStatistics& statistics =
-    this->ComputePointNormals ? result.pointStatistics : result.faceStatistics;
-  this->NumberOfDegenerateCells += static_cast<vtkIdType>(statistics.degenerateFaces);
-  if (statistics.degenerateFaces > 0)
-  {
-    vtkWarningMacro(<< statistics.degenerateFaces << " of " << numOutPolys
-                    << " polygons are degenerate (fewer than 3 points, zero area, repeated or "
-                       "collinear points, NaN/Inf coordinates or point ids out of range) and "
-                       "contribute no normal"
-                    << (result.cellMask ? "; they are flagged in the cell array \"InvalidNormals\"."
-                                        : "."));
-  }
-  if (this->ComputePointNormals)
-  {
-    const std::size_t missing = result.pointStatistics.pointsWithoutNormal;
-    this->NumberOfPointsWithoutNormal += static_cast<vtkIdType>(missing);
-    if (missing > 0 && numOutPolys > 0)
-    {
-      vtkWarningMacro(<< missing << " of " << result.pointNormals->GetNumberOfTuples()
-                      << " points are used by no valid polygon and have no normal; they were given "
-                         "(0, 0, 0)"
-                      << (result.pointMask ? " and flagged in the point array \"InvalidNormals\"."
-                                           : "."));
-    }
-  }
-  progress(1.0);
-  return true;
-}
-
-namespace
-{
-/// Tuples `ids` of `source` (a standard-layout array) in a new array of its type.
-vtkSmartPointer<vtkDataArray> SubsetTuples(vtkDataArray* source, const std::vector<vtkIdType>& ids)
-{
-  vtkSmartPointer<vtkDataArray> subset = vtkSmartPointer<vtkDataArray>::Take(source->NewInstance());
-  subset->SetName(source->GetName());
-  subset->SetNumberOfComponents(source->GetNumberOfComponents());
-  subset->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
-  const std::size_t bytes = static_cast<std::size_t>(source->GetNumberOfComponents()) *
-    static_cast<std::size_t>(source->GetDataTypeSize());
-  const auto* from = static_cast<const unsigned char*>(source->GetVoidPointer(0));
-  auto* to = static_cast<unsigned char*>(subset->GetVoidPointer(0));
-  for (std::size_t i = 0; i < ids.size(); ++i)
-  {
-    std::memcpy(to + i * bytes, from + static_cast<std::size_t>(ids[i]) * bytes, bytes);
-  }
-  return subset;
-}
-
-/// The first n tuples of `source`.
-vtkSmartPointer<vtkDataArray> FirstTuples(vtkDataArray* source, vtkIdType n)
-{
-  std::vector<vtkIdType> ids(static_cast<std::size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    ids[static_cast<std::size_t>(i)] = i;
-  }
-  return SubsetTuples(source, ids);
-}
-
-/// A 64-bit cell array of the given layout.
-vtkSmartPointer<vtkCellArray> NewCells(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity)
-{
-  vtkNew<vtkTypeInt64Array> o;
-  vtkNew<vtkTypeInt64Array> c;
-  o->SetNumberOfValues(static_cast<vtkIdType>(offsets.size()));
-  c->SetNumberOfValues(static_cast<vtkIdType>(connectivity.size()));
-  std::copy(offsets.begin(), offsets.end(), o->GetPointer(0));
-  std::copy(connectivity.begin(), connectivity.end(), c->GetPointer(0));
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->SetData(o, c);
-  return cells;
-}
-} // namespace
-
-int vtkSurfaceNormals::ExecuteWithSeams(vtkPolyData* input, vtkPolyData* output, int pieces)
-{
-  const bool anyNormals = this->ComputePointNormals || this->ComputeCellNormals;
-  // Cell normals alone, without orientation, are the same in every piece.
-  const bool needed =
-    anyNormals && (this->ComputePointNormals || this->Consistency) && !this->AutoOrientNormals;
+  const bool needed = (this->ComputePointNormals || this->Consistency) &&
+    (this->ComputePointNormals || this->ComputeCellNormals) && !this->AutoOrientNormals;
   if (!this->SeamExchange || !needed || pieces <= 1)
   {
-    return -1;
+    return false;
   }
-  vtkMultiProcessController* controller = this->Controller;
-  if (!controller || controller->GetNumberOfProcesses() <= 1)
+  if (!this->Controller || this->Controller->GetNumberOfProcesses() <= 1)
   {
     if (!input->HasAnyGhostCells() && input->GetNumberOfCells() > 0)
     {
@@ -1086,300 +618,310 @@ int vtkSurfaceNormals::ExecuteWithSeams(vtkPolyData* input, vtkPolyData* output,
                                                   "Generator before Surface Normals (or run "
                                                   "under MPI).");
     }
-    return -1;
+    return false;
   }
+  return true;
+}
 
-  // One collective decision: every process exchanges, or none does.
-  BlockTopology& cache = this->Internal->Blocks[0];
-  const bool reused = cache.Matches(input);
-  if (!reused)
+bool vtkSurfaceNormals::Execute(vtkPolyData* input,
+  vtkPolyData* output,
+  Block& block,
+  double progressBegin,
+  double progressEnd,
+  int pieces)
+{
+  if (!this->ComputePointNormals && !this->ComputeCellNormals)
   {
-    cache.Reset(input);
+    output->ShallowCopy(input);
+    return true;
   }
+  // --- Input: points as float or double, the polygons (kept with the topology)
   const vtkIdType numPoints = input->GetNumberOfPoints();
-  const bool empty = numPoints == 0 && cache.cells.Size() == 0;
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkSmartPointer<vtkPoints> points = FloatOrDoublePoints(input);
+  const bool reused = block.Update(input);
+  const li::PolygonCells& cells = block.topology.Cells();
+  const auto numPolys = static_cast<vtkIdType>(cells.Size());
+
+  li::SurfaceNormalsSettings settings;
+  settings.weighting = Weighting(this->WeightingMode);
+  settings.computePointNormals = this->ComputePointNormals;
+  settings.computeCellNormals = this->ComputeCellNormals;
+  settings.splitting = this->Splitting;
+  settings.featureAngle = this->FeatureAngle;
+  settings.consistency = this->Consistency;
+  settings.autoOrientNormals = this->AutoOrientNormals;
+  settings.flipNormals = this->FlipNormals;
+  settings.nonManifoldTraversal = this->NonManifoldTraversal;
+  settings.reportInvalid = this->ReportInvalid;
+  settings.threads = static_cast<unsigned>(this->NumberOfThreads);
+  settings.threadBudget =
+    static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+
+  // --- Distributed without ghost cells: the processes decide together.
+  std::unique_ptr<li::vtk::detail::ControllerCommunicator> communicator;
+  li::SeamPlan plan;
   vtkDataArray* pointIds = input->GetPointData()->GetGlobalIds();
   vtkDataArray* cellIds = input->GetCellData()->GetGlobalIds();
-  // [no ghost cells, fits the topology, global point ids, global cell ids]
-  long long local[4] = { input->HasAnyGhostCells() ? 0 : 1,
-    li::PolygonTopology::Fits(static_cast<std::size_t>(numPoints), cache.cells) ? 1 : 0,
-    (empty || pointIds) ? 1 : 0,
-    (empty || cellIds) ? 1 : 0 };
-  long long global[4] = { 0, 0, 0, 0 };
-  controller->AllReduce(local, global, 4, vtkCommunicator::MIN_OP);
-  if (!global[0] || !global[1])
+  if (this->SeamsApply(input, pieces))
   {
-    if (!reused)
+    communicator.reset(new li::vtk::detail::ControllerCommunicator(this->Controller));
+    const bool empty = numPoints == 0 && numPolys == 0;
+    plan = li::PlanSeams(*communicator,
+      !input->HasAnyGhostCells(),
+      li::PolygonTopology::Fits(static_cast<std::size_t>(numPoints), cells),
+      empty || pointIds,
+      empty || cellIds);
+  }
+  this->NumberOfReusedTopologies += reused ? 1 : 0;
+  if (numPoints == 0 && firstPoly + numPolys == 0)
+  {
+    vtkWarningMacro("The input is empty (no points, no cells): the output is empty.");
+  }
+  else if (numPolys == 0)
+  {
+    vtkWarningMacro("The input has no polygons or triangle strips ("
+      << numPoints << " points, " << input->GetNumberOfVerts() << " vertices, "
+      << input->GetNumberOfLines()
+      << " lines): there is no surface to take normals of; every \"Normals\" tuple is (0, 0, 0).");
+  }
+
+  const bool doublePoints = points && points->GetDataType() == VTK_DOUBLE;
+  const bool doubleNormals = this->OutputPrecision == DOUBLE_PRECISION ||
+    (this->OutputPrecision == DEFAULT_PRECISION && doublePoints);
+  const auto run = [&](auto pointTag, auto normalTag)
+  {
+    using P = decltype(pointTag);
+    using N = decltype(normalTag);
+    VtkOutput<P, N> out(
+      this, firstPoly, progressBegin, progressBegin + 0.9 * (progressEnd - progressBegin));
+    const li::Span<const li::Vec3<P>> in = points
+      ? li::Span<const li::Vec3<P>>(
+          Vectors<P>(points->GetData()).data(), static_cast<std::size_t>(numPoints))
+      : li::Span<const li::Vec3<P>>();
+    li::SurfaceNormalsResult result;
+    if (plan.exchange)
     {
-      cache.numberOfPoints = -1; // Execute starts afresh (and counts no reuse)
+      // The global ids the seams use: of the points, and of the polygons (the
+      // strips' triangles take their strip's).
+      std::vector<std::int64_t> globalPoints;
+      std::vector<std::int64_t> globalPolygons;
+      li::SurfaceNormalsSeams seams;
+      seams.relativeTolerance = this->SeamTolerance;
+      if (plan.byPointIds && pointIds)
+      {
+        globalPoints.resize(static_cast<std::size_t>(numPoints));
+        for (vtkIdType i = 0; i < numPoints; ++i)
+        {
+          globalPoints[static_cast<std::size_t>(i)] =
+            static_cast<std::int64_t>(pointIds->GetComponent(i, 0));
+        }
+        seams.pointIds = globalPoints;
+      }
+      if (plan.withCellIds && cellIds)
+      {
+        const vtkIdType numInputPolys = input->GetNumberOfPolys();
+        globalPolygons.resize(static_cast<std::size_t>(numPolys));
+        for (vtkIdType i = 0; i < numPolys; ++i)
+        {
+          const vtkIdType cell = i < numInputPolys ? firstPoly + i
+                                                   : firstPoly + numInputPolys +
+              block.stripOfTriangle[static_cast<std::size_t>(i - numInputPolys)];
+          globalPolygons[static_cast<std::size_t>(i)] =
+            static_cast<std::int64_t>(cellIds->GetComponent(cell, 0));
+        }
+        seams.cellIds = globalPolygons;
+      }
+      li::SeamLayer layer;
+      result =
+        li::SurfaceNormals<P, N>(*communicator, seams, settings, block.topology, in, out, layer);
+      this->ReportSeams(*communicator, layer, plan.byPointIds);
     }
-    return -1; // ghost cells somewhere: they are used as before (or a piece is too large)
-  }
-  if (reused)
-  {
-    ++this->NumberOfReusedTopologies;
-  }
-  const std::function<bool(double)> progress = [&](double f)
-  {
-    this->UpdateProgress(0.9 * f);
-    return !li::vtk::CheckAbort(this);
+    else
+    {
+      result = li::SurfaceNormals<P, N>(settings, block.topology, in, out);
+    }
+    return this->Assemble(input,
+      output,
+      block,
+      result,
+      out.points ? out.points : points,
+      out.pointNormals,
+      out.cellNormals,
+      out.pointMask,
+      out.cellMask);
   };
+  const bool ok = doublePoints ? (doubleNormals ? run(double{}, double{}) : run(double{}, float{}))
+                               : (doubleNormals ? run(float{}, double{}) : run(float{}, float{}));
+  this->UpdateProgress(progressEnd);
+  return ok;
+}
 
-  // --- The piece's edges and local orientation (kept in the block's cache)
-  vtkSmartPointer<vtkPoints> points = FloatOrDoublePoints(input);
-  const std::size_t numPolys = cache.cells.Size();
-  const unsigned threads = li::ResolveThreads(static_cast<unsigned>(this->NumberOfThreads),
-    numPolys,
-    static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
-  if (!cache.hasTopology)
-  {
-    cache.topology.Build(static_cast<std::size_t>(numPoints), cache.cells, threads);
-    cache.hasTopology = true;
-  }
-  const int traversal = this->NonManifoldTraversal ? 1 : 0;
-  if (this->Consistency && (cache.traversal != traversal || cache.component.size() != numPolys))
-  {
-    cache.traversal = traversal;
-    cache.reversed.assign(numPolys, 0);
-    cache.component.assign(numPolys, 0);
-    cache.orientation = li::OrientConsistently(
-      cache.topology, this->NonManifoldTraversal, cache.reversed, cache.component);
-  }
-
-  // --- The ghost layer and the orientation across the processes
-  li::vtk::detail::SeamInput seamInput;
-  seamInput.controller = controller;
-  seamInput.topology = &cache.topology;
-  seamInput.points = points;
-  seamInput.pointIds = global[2] ? pointIds : nullptr;
-  std::vector<std::int64_t> polygonIds;
-  if (this->Consistency)
-  {
-    seamInput.reversed = cache.reversed;
-    seamInput.component = cache.component;
-    seamInput.components = cache.orientation.components;
-    if (global[3] && cellIds)
-    {
-      const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
-      const vtkIdType numInputPolys = input->GetNumberOfPolys();
-      polygonIds.resize(numPolys);
-      for (std::size_t i = 0; i < numPolys; ++i)
-      {
-        const auto id = static_cast<vtkIdType>(i);
-        const vtkIdType cell = id < numInputPolys ? firstPoly + id
-                                                  : firstPoly + numInputPolys +
-            cache.stripOfTriangle[i - static_cast<std::size_t>(numInputPolys)];
-        polygonIds[i] = static_cast<std::int64_t>(cellIds->GetComponent(cell, 0));
-      }
-      seamInput.cellIds = polygonIds;
-    }
-  }
-  seamInput.nonManifoldTraversal = this->NonManifoldTraversal;
-  li::vtk::detail::SeamResult seams;
-  li::vtk::detail::ExchangeSeams(seamInput, seams);
+void vtkSurfaceNormals::ReportSeams(li::Communicator& communicator,
+  const li::SeamLayer& layer,
+  bool byPointIds)
+{
   ++this->NumberOfExchanges;
-  this->LastExchangeBytes = seams.bytesSent + seams.bytesReceived;
-  this->LastSeamPoints = static_cast<vtkIdType>(seams.seamPoints);
-  this->LastSeamNeighbors = seams.neighbors;
-  this->LastGhostCells = static_cast<vtkIdType>(seams.ghostOffsets.size() - 1);
+  this->LastExchangeBytes = layer.bytesSent + layer.bytesReceived;
+  this->LastSeamPoints = static_cast<vtkIdType>(layer.seamPoints);
+  // The traffic of all processes, so that process 0 (ParaView's information
+  // properties) can tell it.
+  std::int64_t sum = this->LastExchangeBytes;
+  std::int64_t max = this->LastExchangeBytes;
+  communicator.AllReduce(li::Span<std::int64_t>(&sum, 1), li::Communicator::Operation::Sum);
+  communicator.AllReduce(li::Span<std::int64_t>(&max, 1), li::Communicator::Operation::Max);
+  this->LastExchangeBytesTotal = static_cast<vtkIdType>(sum);
+  this->LastExchangeBytesMax = static_cast<vtkIdType>(max);
+  if (layer.unmatchedTotal > 0 && communicator.Rank() == 0)
   {
-    // The traffic of all processes, so that process 0 (ParaView's
-    // information properties) can tell it.
-    const long long bytes[2] = { this->LastExchangeBytes, this->LastExchangeBytes };
-    long long sum[2] = { 0, 0 };
-    long long max[2] = { 0, 0 };
-    controller->AllReduce(bytes, sum, 1, vtkCommunicator::SUM_OP);
-    controller->AllReduce(bytes + 1, max + 1, 1, vtkCommunicator::MAX_OP);
-    this->LastExchangeBytesTotal = static_cast<vtkIdType>(sum[0]);
-    this->LastExchangeBytesMax = static_cast<vtkIdType>(max[1]);
-  }
-  if (seams.unmatchedProcesses > 0 && controller->GetLocalProcessId() == 0)
-  {
-    vtkWarningMacro(<< seams.unmatchedProcesses << " of " << seams.processesWithCells
-                    << " processes with polygons have piece boundaries whose points match no "
-                       "other process's points (by "
-                    << (seamInput.pointIds ? "global point id" : "exact coordinates")
-                    << "): their seams cannot be completed and the normals there miss the "
-                       "neighbouring polygons. Give the pieces shared points (global point ids, "
-                       "or the same coordinates), or add a Ghost Cells Generator before Surface "
-                       "Normals.");
-  }
-  if (!progress(0.2))
-  {
-    return 1;
-  }
-
-  // --- The piece with its ghost layer, oriented
-  const auto numOwn = static_cast<std::size_t>(numPoints);
-  const std::size_t numGhostPoints = seams.ghostPoints.size() / 3;
-  auto extendedPoints = vtkSmartPointer<vtkPoints>::New();
-  extendedPoints->SetDataType(points ? points->GetDataType() : VTK_FLOAT);
-  extendedPoints->SetNumberOfPoints(static_cast<vtkIdType>(numOwn + numGhostPoints));
-  if (numOwn > 0)
-  {
-    // Same type (float or double xyz, contiguous): one copy.
-    std::memcpy(extendedPoints->GetData()->GetVoidPointer(0),
-      points->GetData()->GetVoidPointer(0),
-      numOwn * 3 * static_cast<std::size_t>(points->GetData()->GetDataTypeSize()));
-  }
-  for (std::size_t p = 0; p < numGhostPoints; ++p)
-  {
-    extendedPoints->SetPoint(static_cast<vtkIdType>(numOwn + p), &seams.ghostPoints[3 * p]);
-  }
-  std::vector<std::int64_t> offsets(cache.cells.offsets.begin(), cache.cells.offsets.end());
-  if (offsets.empty())
-  {
-    offsets.push_back(0);
-  }
-  std::vector<std::int64_t> connectivity = seams.reversed.empty()
-    ? std::vector<std::int64_t>(cache.cells.connectivity.begin(), cache.cells.connectivity.end())
-    : li::ReverseCells(cache.cells, seams.reversed);
-  const auto ownCorners = static_cast<std::int64_t>(connectivity.size());
-  for (std::size_t g = 1; g < seams.ghostOffsets.size(); ++g)
-  {
-    offsets.push_back(ownCorners + seams.ghostOffsets[g]);
-  }
-  connectivity.insert(
-    connectivity.end(), seams.ghostConnectivity.begin(), seams.ghostConnectivity.end());
-  vtkNew<vtkPolyData> extended;
-  extended->SetPoints(extendedPoints);
-  extended->SetVerts(input->GetVerts());
-  extended->SetLines(input->GetLines());
-  extended->SetPolys(NewCells(offsets, connectivity));
-
-  // --- Normals of the extended piece, orientation fixed
-  vtkNew<vtkPolyData> full;
-  li::Buffer<std::int64_t> originalPoint;
-  Run run{ this->Internal->Seams };
-  run.orientation = false;
-  run.counters = false;
-  run.originalPoint = &originalPoint;
-  const bool executed = this->Execute(extended, full, run, 0.2 * 0.9, 0.9);
-  this->Internal->Seams = BlockTopology(); // the extended piece changes every time: not kept
-  if (!executed)
-  {
-    return 0;
-  }
-  if (!full->GetPoints() && numPoints > 0)
-  {
-    return 1; // aborted
-  }
-
-  // --- The piece's own cells, points and split points
-  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  const vtkIdType numOutCells = firstPoly + static_cast<vtkIdType>(numPolys);
-  const std::size_t numExtended = numOwn + numGhostPoints;
-  std::vector<std::int64_t> outOffsets;
-  std::vector<std::int64_t> outConnectivity;
-  const li::PolygonCells fullCells = ViewCells(full->GetPolys(), outOffsets, outConnectivity);
-  std::vector<vtkIdType> keptPoints(numOwn);
-  for (std::size_t p = 0; p < numOwn; ++p)
-  {
-    keptPoints[p] = static_cast<vtkIdType>(p);
-  }
-  std::vector<std::int64_t> newId;
-  const std::size_t ownEnd =
-    numPolys > 0 ? static_cast<std::size_t>(fullCells.offsets[numPolys]) : 0;
-  if (!originalPoint.empty())
-  {
-    newId.assign(originalPoint.size(), -1);
-    for (std::size_t k = 0; k < ownEnd; ++k)
+    std::ostringstream how;
+    if (byPointIds)
     {
-      const auto p = static_cast<std::size_t>(fullCells.connectivity[k]);
-      if (p >= numExtended && newId[p] < 0)
-      {
-        newId[p] = 0; // marked; numbered below in point order
-      }
+      how << "by global point id";
     }
-    for (std::size_t p = numExtended; p < originalPoint.size(); ++p)
+    else if (layer.tolerance > 0.0)
     {
-      if (newId[p] == 0)
-      {
-        newId[p] = static_cast<std::int64_t>(keptPoints.size());
-        keptPoints.push_back(static_cast<vtkIdType>(p));
-      }
+      how << "by coordinates within " << layer.tolerance;
     }
+    else
+    {
+      how << "by exact coordinates";
+    }
+    vtkWarningMacro(<< layer.unmatchedTotal << " piece boundary points on "
+                    << layer.unmatchedProcesses << " of " << layer.processesWithCells
+                    << " processes with polygons lie on another process's piece boundary but match "
+                       "none of its points ("
+                    << how.str()
+                    << "): the normals there miss the neighbouring polygons. Give the pieces "
+                       "shared points (global point ids, or the same coordinates"
+                    << (!byPointIds ? ", or a larger SeamTolerance" : "")
+                    << "), or add a Ghost Cells Generator before Surface Normals.");
   }
-  const std::size_t keptSplit = keptPoints.size() - numOwn;
-  const std::size_t reversedCells = static_cast<std::size_t>(
-    std::count(seams.reversed.begin(), seams.reversed.end(), std::uint8_t(1)));
-  this->NumberOfSplitPoints += static_cast<vtkIdType>(keptSplit);
-  this->NumberOfReversedCells +=
-    static_cast<vtkIdType>(this->FlipNormals ? numPolys - reversedCells : reversedCells);
+}
 
-  if (keptSplit == 0)
+bool vtkSurfaceNormals::Assemble(vtkPolyData* input,
+  vtkPolyData* output,
+  Block& block,
+  const li::SurfaceNormalsResult& result,
+  vtkPoints* points,
+  vtkDataArray* pointNormals,
+  vtkDataArray* cellNormals,
+  vtkUnsignedCharArray* pointMask,
+  vtkUnsignedCharArray* cellMask)
+{
+  const vtkIdType numPolys = static_cast<vtkIdType>(block.topology.Cells().Size());
+  switch (result.status)
   {
-    output->SetPoints(points);
+    case li::SurfaceNormalsStatus::Ok:
+      break;
+    case li::SurfaceNormalsStatus::Aborted:
+      return true; // the output stays empty
+    case li::SurfaceNormalsStatus::TooLarge:
+      vtkErrorMacro("The mesh has " << input->GetNumberOfPoints() << " points and "
+                                    << block.topology.Cells().connectivity.size()
+                                    << " polygon corners: Splitting, Consistency and "
+                                       "AutoOrientNormals handle fewer than 2^30 of each. Turn "
+                                       "them off for this mesh.");
+      return false;
+    case li::SurfaceNormalsStatus::OutOfMemory:
+      vtkErrorMacro("Out of memory: an output array of " << result.numberOfPoints << " points or "
+                                                         << numPolys << " polygons failed.");
+      return false;
   }
-  else
-  {
-    auto outPoints = vtkSmartPointer<vtkPoints>::New();
-    outPoints->SetData(SubsetTuples(full->GetPoints()->GetData(), keptPoints));
-    output->SetPoints(outPoints);
-  }
+  const unsigned threads = li::ResolveThreads(static_cast<unsigned>(this->NumberOfThreads),
+    static_cast<std::size_t>(numPolys),
+    static_cast<unsigned>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
+
+  // --- Geometry: the points, vertices and lines, the polygons
+  output->SetPoints(points);
   output->SetVerts(input->GetVerts());
   output->SetLines(input->GetLines());
   if (numPolys > 0)
   {
-    const bool same =
-      keptSplit == 0 && reversedCells == 0 && !this->FlipNormals && input->GetNumberOfStrips() == 0;
-    if (same)
+    vtkCellArray* inputPolys = input->GetPolys();
+    if (result.cellsVersion == 0 && input->GetNumberOfStrips() == 0)
     {
-      output->SetPolys(input->GetPolys());
+      output->SetPolys(inputPolys);
+    }
+    else if (block.outputPolys && block.outputVersion == result.cellsVersion)
+    {
+      output->SetPolys(block.outputPolys); // the polygons of the last execution
     }
     else
     {
-      std::vector<std::int64_t> polyOffsets(
-        fullCells.offsets.begin(), fullCells.offsets.begin() + static_cast<long>(numPolys) + 1);
-      std::vector<std::int64_t> polyConnectivity(
-        fullCells.connectivity.begin(), fullCells.connectivity.begin() + static_cast<long>(ownEnd));
-      for (auto& p : polyConnectivity)
+      vtkSmartPointer<vtkDataArray> offsets =
+        input->GetNumberOfStrips() == 0 && inputPolys->IsStorage64Bit()
+        ? vtkSmartPointer<vtkDataArray>(inputPolys->GetOffsetsArray64())
+        : NewIdArray(result.cells.offsets, threads);
+      vtkSmartPointer<vtkDataArray> connectivity = NewIdArray(result.cells.connectivity, threads);
+      if (!offsets || !connectivity)
       {
-        if (p >= static_cast<std::int64_t>(numExtended))
-        {
-          p = newId[static_cast<std::size_t>(p)];
-        }
+        vtkErrorMacro("Out of memory: the output polygons (" << result.cells.connectivity.size()
+                                                             << " corners) failed.");
+        return false;
       }
-      output->SetPolys(NewCells(polyOffsets, polyConnectivity));
+      block.outputPolys = vtkSmartPointer<vtkCellArray>::New();
+      block.outputPolys->SetData(offsets, connectivity);
+      block.outputVersion = result.cellsVersion;
+      output->SetPolys(block.outputPolys);
     }
   }
+
+  // --- The input's arrays, then the normals
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkPointData* outPD = output->GetPointData();
-  if (keptSplit == 0)
+  if (result.originalPoint.empty())
   {
     outPD->PassData(input->GetPointData());
   }
   else
   {
-    li::Buffer<std::int64_t> from(keptPoints.size());
-    for (std::size_t i = 0; i < keptPoints.size(); ++i)
-    {
-      from[i] = originalPoint[static_cast<std::size_t>(keptPoints[i])];
-    }
-    GatherPointData(input->GetPointData(), outPD, from, threads);
+    GatherPointData(input->GetPointData(), outPD, result.originalPoint, threads);
   }
   vtkCellData* outCD = output->GetCellData();
-  CopyCellData(input, outCD, cache.stripOfTriangle);
-  vtkPointData* fullPD = full->GetPointData();
-  vtkCellData* fullCD = full->GetCellData();
-  if (vtkDataArray* normals = fullPD->GetNormals())
+  CopyCellData(input, outCD, block.stripOfTriangle);
+  if (pointNormals)
   {
-    li::vtk::detail::SetNormalsKeepingPrevious(outPD, SubsetTuples(normals, keptPoints));
-    if (vtkDataArray* mask = fullPD->GetArray("InvalidNormals"))
+    li::vtk::detail::SetNormalsKeepingPrevious(outPD, pointNormals);
+    if (pointMask)
     {
-      outPD->AddArray(SubsetTuples(mask, keptPoints));
+      outPD->AddArray(pointMask);
     }
   }
-  if (vtkDataArray* normals = fullCD->GetNormals())
+  if (cellNormals)
   {
-    li::vtk::detail::SetNormalsKeepingPrevious(outCD, FirstTuples(normals, numOutCells));
-    if (vtkDataArray* mask = fullCD->GetArray("InvalidNormals"))
+    li::vtk::detail::SetNormalsKeepingPrevious(outCD, cellNormals);
+    if (cellMask)
     {
-      outCD->AddArray(FirstTuples(mask, numOutCells));
+      outCD->AddArray(cellMask);
     }
   }
-  progress(1.0);
-  return 1;
+
+  // --- Report
+  this->NumberOfReversedCells += static_cast<vtkIdType>(result.reversedCells);
+  this->NumberOfSplitPoints += static_cast<vtkIdType>(result.splitPoints);
+  this->NumberOfDegenerateCells += static_cast<vtkIdType>(result.degenerateCells);
+  if (result.degenerateCells > 0)
+  {
+    vtkWarningMacro(<< result.degenerateCells << " of " << numPolys
+                    << " polygons are degenerate (fewer than 3 points, zero area, repeated or "
+                       "collinear points, NaN/Inf coordinates or point ids out of range) and "
+                       "contribute no normal"
+                    << (cellMask ? "; they are flagged in the cell array \"InvalidNormals\"."
+                                 : "."));
+  }
+  if (this->ComputePointNormals)
+  {
+    this->NumberOfPointsWithoutNormal += static_cast<vtkIdType>(result.pointsWithoutNormal);
+    if (result.pointsWithoutNormal > 0 && numPolys > 0)
+    {
+      vtkWarningMacro(<< result.pointsWithoutNormal << " of " << result.numberOfPoints
+                      << " points have no normal (used by no valid polygon, or their polygons' "
+                         "normals cancel); they were given (0, 0, 0)"
+                      << (pointMask ? " and flagged in the point array \"InvalidNormals\"." : "."));
+    }
+  }
+  return true;
 }
 
 void vtkSurfaceNormals::PrintSelf(ostream& os, vtkIndent indent)
@@ -1403,12 +945,11 @@ void vtkSurfaceNormals::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSplitPoints: " << this->NumberOfSplitPoints << "\n";
   os << indent << "NumberOfReusedTopologies: " << this->NumberOfReusedTopologies << "\n";
   os << indent << "SeamExchange: " << this->SeamExchange << "\n";
+  os << indent << "SeamTolerance: " << this->SeamTolerance << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "NumberOfExchanges: " << this->NumberOfExchanges << "\n";
   os << indent << "LastExchangeBytes: " << this->LastExchangeBytes << "\n";
   os << indent << "LastExchangeBytesTotal: " << this->LastExchangeBytesTotal << "\n";
   os << indent << "LastExchangeBytesMax: " << this->LastExchangeBytesMax << "\n";
   os << indent << "LastSeamPoints: " << this->LastSeamPoints << "\n";
-  os << indent << "LastSeamNeighbors: " << this->LastSeamNeighbors << "\n";
-  os << indent << "LastGhostCells: " << this->LastGhostCells << "\n";
 }

@@ -4,13 +4,16 @@
  * @brief   point and cell normals of polygon meshes: four weightings,
  *          splitting along sharp edges, consistent and outward orientation
  *
- * vtkSurfaceNormals is a replacement for vtkPolyDataNormals built on the
- * VTK-free core (li::FaceNormals, li::PointNormals in li/PointNormals.h;
- * the edge structure li::PolygonTopology in li/MeshTopology.h;
- * li::IsConsistentlyOriented, li::OrientConsistently, li::AutoOrient in
- * li/Orientation.h; li::SplitSharpEdges in li/SharpEdges.h). A point normal is the weighted sum of
- * the normals of the polygons around the point (WeightingMode), normalized. The result never holds
- * NaN and does not depend on the number of threads (bit-identical).
+ * vtkSurfaceNormals is a replacement for vtkPolyDataNormals, the VTK
+ * adapter of the core's li::SurfaceNormals (li/SurfaceNormals.h: the whole
+ * pipeline on spans, with its stages orient, face normals, split, point
+ * normals and output; on one piece of a distributed mesh over a
+ * li::Communicator, li/SeamExchange.h). The filter fetches the arrays, keeps
+ * the core's topology per block, hands out the output arrays and reports. A
+ * point normal is the weighted sum of the normals of the polygons around the
+ * point (WeightingMode), normalized; a point whose weights are all zero takes
+ * the plain average of its polygons' normals. The result never holds NaN and
+ * does not depend on the number of threads (bit-identical).
  *
  * Input: vtkPolyData, or any vtkCompositeDataSet of vtkPolyData (e.g.
  * vtkMultiBlockDataSet, vtkPartitionedDataSetCollection): each polydata block
@@ -65,8 +68,9 @@
  * process and no process's input has a ghost cell, the processes
  * 1. match the points of their pieces' boundary edges with the other
  *    processes' (by global point ids when every process has them, else by
- *    exact coordinates; only boundary points inside the other process's
- *    bounding box travel),
+ *    coordinates within SeamTolerance times the diagonal of the data's
+ *    bounds, so that pieces a source or reader makes on its own match; only
+ *    boundary points inside the other process's bounding box travel),
  * 2. send each other the polygons around the shared points (one ring: every
  *    polygon at the point, so point normals and the splitting decision there
  *    are complete) with their points, kept as a ghost layer during the
@@ -82,11 +86,12 @@
  * The output is then exactly the input's cells, the input's points and the
  * split points of the input's cells, with the input's arrays: no ghost cell
  * or point is added, and a seam point appears in each piece that has it,
- * with the same normal. The bytes moved (LastExchangeBytes) are 270-300
- * per seam point of a float mesh. One warning (on process 0) says when a process's
- * boundary matched no other process's points, and one when the pipeline asks
- * for several pieces with no controller of more than one process: add a
- * Ghost Cells Generator (or shared points) then. Every process must execute
+ * with the same normal. The bytes moved (LastExchangeBytes) are about 300
+ * per seam point of a float mesh. One warning (on process 0) states how many
+ * boundary points lie on another process's piece boundary but match none of
+ * its points (even when other seams matched), and one says when the pipeline
+ * asks for several pieces with no controller of more than one process: add
+ * a Ghost Cells Generator (or shared points) then. Every process must execute
  * the filter together, as ParaView's pipelines do (a standalone program
  * updating pieces on some processes only sets SeamExchange off or Controller
  * to nullptr). Not covered by the exchange: composite inputs, and
@@ -109,13 +114,20 @@
  * The topology (the edge structure, and Consistency's result) depends on the
  * cells alone. It is kept, per block, between executions while the block's
  * polygon and strip cell arrays are the same objects with the same
- * modification times and the number of points is unchanged: a deforming mesh
- * (a time series with fixed connectivity) re-executes with only the point
- * normals, polygon normals, splitting and AutoOrientNormals' volumes redone.
- * NumberOfReusedTopologies tells how many blocks reused it. The kept topology
- * costs about 30 bytes per polygon corner (a triangle mesh: about 90 bytes per
- * triangle); Splitting, Consistency and AutoOrientNormals accept meshes of
- * fewer than 2^30 corners and points (an error names the limit).
+ * modification times and the same storage buffers (address and size: a
+ * buffer reallocated without Modified() makes a new topology, so the kept one
+ * never reads memory the input gave back) and the number of points is
+ * unchanged. A deforming mesh (a time series with fixed connectivity) then
+ * re-executes with only the polygon normals, the class (smooth or sharp) of
+ * every edge, AutoOrientNormals' volumes and the point normals redone: while
+ * no edge changes its class, the split points, their numbering and the
+ * output polygons of the last execution are reused (the output has the same
+ * vtkCellArray); a class change redoes the split. NumberOfReusedTopologies
+ * tells how many blocks reused their topology. The kept topology costs
+ * about 30 bytes per polygon corner (a triangle mesh: about 90 bytes per
+ * triangle), and the kept polygons 9 bytes per corner; Splitting,
+ * Consistency and AutoOrientNormals accept meshes of fewer than 2^30 corners
+ * and points (an error names the limit).
  *
  * Progress is reported between the stages (orientation, polygon normals,
  * splitting, point normals, output) and the filter checks for abort between
@@ -133,7 +145,16 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDataArray;
 class vtkMultiProcessController;
+class vtkPoints;
+class vtkUnsignedCharArray;
+namespace li
+{
+class Communicator;
+struct SeamLayer;
+struct SurfaceNormalsResult;
+}
 
 class LOCALILLUMINATIONFILTERS_EXPORT vtkSurfaceNormals : public vtkPassInputTypeAlgorithm
 {
@@ -329,8 +350,8 @@ public:
   /**
    * Blocks of the last execution whose topology (edge structure and
    * Consistency result) was reused from the execution before, because their
-   * cell arrays were unchanged (same objects, same modification times) and
-   * only points or parameters had changed.
+   * cell arrays were unchanged (same objects, modification times and storage
+   * buffers) and only points or parameters had changed.
    */
   vtkGetMacro(NumberOfReusedTopologies, vtkIdType);
   ///@}
@@ -351,6 +372,21 @@ public:
 
   ///@{
   /**
+   * When the pieces have no global point ids, two pieces' boundary points
+   * are the same point when their coordinates agree within SeamTolerance
+   * times the diagonal of the bounds of all pieces' points (and at least 8
+   * units in the last place of the largest coordinate, in the points'
+   * precision): the pieces that a source or reader makes on its own (e.g.
+   * ParaView's Sphere source, whose pieces compute their seam meridian anew)
+   * match although their copies of a point differ in the last bits. 0:
+   * exact coordinates. In [0, 0.01]. Default: 1e-6.
+   */
+  vtkSetClampMacro(SeamTolerance, double, 0.0, 0.01);
+  vtkGetMacro(SeamTolerance, double);
+  ///@}
+
+  ///@{
+  /**
    * The processes that the seam exchange runs over. Default:
    * vtkMultiProcessController::GetGlobalController() at construction
    * (nullptr when there is none); nullptr: no exchange.
@@ -363,17 +399,14 @@ public:
   /**
    * The seam exchange of the last execution on this process: bytes sent plus
    * bytes received (0 when no exchange ran), the same summed over the
-   * processes and its maximum over them (the same on every process), points
-   * of this piece that another process has, processes it shares them with,
-   * polygons received as the ghost layer. NumberOfExchanges counts the
-   * executions that ran the exchange since the filter was created.
+   * processes and its maximum over them (the same on every process), and the
+   * points of this piece that another process has. NumberOfExchanges counts
+   * the executions that ran the exchange since the filter was created.
    */
   vtkGetMacro(LastExchangeBytes, vtkIdType);
   vtkGetMacro(LastExchangeBytesTotal, vtkIdType);
   vtkGetMacro(LastExchangeBytesMax, vtkIdType);
   vtkGetMacro(LastSeamPoints, vtkIdType);
-  vtkGetMacro(LastSeamNeighbors, int);
-  vtkGetMacro(LastGhostCells, vtkIdType);
   vtkGetMacro(NumberOfExchanges, vtkIdType);
   ///@}
 
@@ -385,20 +418,36 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// How Execute runs on one block: its topology cache, and what applies.
-  struct Run;
+  /// One block's cells and the core's topology of them (kept while unchanged).
+  struct Block;
 
-  /// Normals of one block; progress is mapped into [progressBegin, progressEnd].
+  /// Normals of one block (of `pieces` pieces: the seam exchange may run,
+  /// collectively over Controller); progress in [progressBegin, progressEnd].
   bool Execute(vtkPolyData* input,
     vtkPolyData* output,
-    Run& run,
+    Block& block,
     double progressBegin,
-    double progressEnd);
+    double progressEnd,
+    int pieces);
 
-  /// The seam exchange and the normals of the piece with its ghost layer:
-  /// 1 done, 0 failed, -1 not applicable (Execute runs as without it).
-  /// Collective over Controller once it reaches its first exchange.
-  int ExecuteWithSeams(vtkPolyData* input, vtkPolyData* output, int pieces);
+  /// Whether the seam exchange may apply (SeamExchange, the options, several
+  /// pieces, a controller of several processes); warns when it would but
+  /// there is no controller.
+  bool SeamsApply(vtkPolyData* input, int pieces);
+
+  /// The exchange's counters and its one warning (collective).
+  void ReportSeams(li::Communicator& communicator, const li::SeamLayer& layer, bool byPointIds);
+
+  /// The output from the core's result and arrays; the counters and warnings.
+  bool Assemble(vtkPolyData* input,
+    vtkPolyData* output,
+    Block& block,
+    const li::SurfaceNormalsResult& result,
+    vtkPoints* points,
+    vtkDataArray* pointNormals,
+    vtkDataArray* cellNormals,
+    vtkUnsignedCharArray* pointMask,
+    vtkUnsignedCharArray* cellMask);
 
   int WeightingMode = MAX;
   bool ComputePointNormals = true;
@@ -413,6 +462,7 @@ protected:
   bool ReportInvalid = false;
   int NumberOfThreads = 0;
   bool SeamExchange = true;
+  double SeamTolerance = 1e-6;
   vtkMultiProcessController* Controller = nullptr;
 
   vtkIdType NumberOfDegenerateCells = 0;
@@ -424,13 +474,10 @@ protected:
   vtkIdType LastExchangeBytesTotal = 0;
   vtkIdType LastExchangeBytesMax = 0;
   vtkIdType LastSeamPoints = 0;
-  int LastSeamNeighbors = 0;
-  vtkIdType LastGhostCells = 0;
   vtkIdType NumberOfExchanges = 0;
 
 private:
-  /// The kernel's scratch memory and, per block, the topology of the last
-  /// execution (edge structure, Consistency result), kept while the block's
+  /// Per block, the topology of the last execution, kept while the block's
   /// cell arrays are unchanged.
   struct Internals;
   std::unique_ptr<Internals> Internal;

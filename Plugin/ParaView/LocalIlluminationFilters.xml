@@ -260,6 +260,10 @@
         <BooleanDomain name="bool" />
         <Documentation>In parallel (MPI), when the input has no ghost cells: the processes exchange the polygons around their shared boundary points and agree on the orientation, so the normals equal the serial ones without a Ghost Cells Generator. With ghost cells the filter uses them and exchanges nothing. Default: on.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty command="SetSeamTolerance" default_values="1e-06" name="SeamTolerance" label="Seam Tolerance" number_of_elements="1" panel_visibility="advanced">
+        <DoubleRangeDomain min="0" max="0.01" name="range" />
+        <Documentation>Seam Exchange without global point ids: two pieces' boundary points are the same point when their coordinates agree within this times the diagonal of the data's bounds (at least 8 units in the last place of the largest coordinate), so that pieces a source or reader makes on its own (the Sphere source's) match although their copies of a point differ in the last bits. 0: exact coordinates. Default: 1e-6.</Documentation>
+      </DoubleVectorProperty>
       <IdTypeVectorProperty command="GetLastExchangeBytes" name="LastExchangeBytes" number_of_elements="1" default_values="0" information_only="1" panel_visibility="never">
         <SimpleIdTypeInformationHelper />
         <Documentation>Bytes the first process sent and received in the last seam exchange (0: none ran).</Documentation>

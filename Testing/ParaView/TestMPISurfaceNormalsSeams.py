@@ -18,13 +18,26 @@
 #   ranks upload the serial run's vertex floats (Coordinate Shift Scale Method
 #   Disable), and differs from it no more than ParaView's Surface does with
 #   ParaView's default per-piece vertex mapping;
-# - pieces whose boundary points match no other piece's (moved by 1e-6 per
-#   rank) give one warning saying what to add.
+# - ParaView's Sphere and Cylinder sources straight into Surface Normals (each
+#   rank makes its own piece: the Sphere's pieces compute their seam meridian
+#   anew, so their copies of a point differ in the last bits, sin(2 pi) != 0)
+#   equal a serial run of the same source, points matched by position within
+#   1e-6; with Seam Tolerance 0 (exact coordinates) the Sphere is off by more
+#   than 0.1 degrees and warns;
+# - CGAL's fandisk redistributed with every other rank's coordinates moved
+#   by one unit in the last place equals serial (and with Seam Tolerance 0
+#   does not);
+# - pieces whose boundary points match no other piece's (moved by 1e-4 per
+#   rank) give one warning that states the count and what to add, and so do
+#   pieces of which only part of the seam is moved (the rest matches).
 # The serial result comes from the same run: a mesh written to a .vtp file
 # with one piece is read by rank 0 alone, so "reader -> Surface Normals" is
-# the serial computation; points are matched by their exact coordinates.
+# the serial computation; points are matched by their exact coordinates
+# (within 1e-6 for the sources' own pieces and the moved ones).
+import builtins
 import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -40,7 +53,7 @@ from vtkmodules.util.vtkConstants import VTK_STRING  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
 from vtkmodules.vtkFiltersCore import vtkContourFilter  # noqa: E402
-from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkTessellatedBoxSource  # noqa: E402
+from vtkmodules.vtkFiltersSources import vtkCylinderSource, vtkSphereSource, vtkTessellatedBoxSource  # noqa: E402
 from vtkmodules.vtkImagingCore import vtkRTAnalyticSource  # noqa: E402
 
 LoadPlugin(os.environ["LOCALILLUMINATION_PLUGIN"], remote=False, ns=globals())
@@ -87,7 +100,7 @@ def fetch(proxy):
     return points, normals, ghosts
 
 
-def angle(a, b):
+def degrees_between(a, b):
     return float(numpy.degrees(numpy.arctan2(numpy.linalg.norm(numpy.cross(a, b)), numpy.dot(a, b))))
 
 
@@ -99,28 +112,65 @@ def by_position(points, normals, ghosts=None):
     return table
 
 
-def compare(serial, distributed):
+# The helpers below call builtins.min/max/abs (and avoid names such as `angle`): in
+# pvbatch a Programmable Filter's
+# script runs in this module, and its preamble imports numpy's and numpy_interface's names here.
+def near_table(table, distance):
+    """lookup(p): the normals of table's positions within `distance` of p (a grid of that cell)."""
+    if distance == 0.0:
+        return lambda p: table.get(p, [])
+    cells = {}
+    for p, normals in table.items():
+        cells.setdefault(tuple(int(numpy.floor(c / distance)) for c in p), []).append((p, normals))
+
+    def lookup(p):
+        key = [int(numpy.floor(c / distance)) for c in p]
+        found = []
+        for i in (-1, 0, 1):
+            for j in (-1, 0, 1):
+                for k in (-1, 0, 1):
+                    for q, normals in cells.get((key[0] + i, key[1] + j, key[2] + k), []):
+                        if builtins.max(builtins.abs(a - b) for a, b in zip(p, q)) <= distance:
+                            found.extend(normals)
+        return found
+    return lookup
+
+
+def compare(serial, distributed, distance=0.0):
     """(max degrees distributed -> serial, max degrees serial -> distributed, points off, unmatched
     positions either way): each non-ghost distributed point against the closest serial normal at
-    its position, and each serial point against the closest distributed normal at its position."""
+    its position, and each serial point against the closest distributed normal at its position
+    (positions equal, or within `distance` in every coordinate)."""
     s = by_position(serial[0], serial[1])
     d = by_position(*distributed)
+    in_s, in_d = near_table(s, distance), near_table(d, distance)
     worst, back, off, unmatched = 0.0, 0.0, 0, 0
     for p, normals in d.items():
-        if p not in s:
+        there = in_s(p)
+        if not there:
             unmatched += len(normals)
             continue
         for n in normals:
-            a = min(angle(n, r) for r in s[p])
-            worst = max(worst, a)
+            a = builtins.min(degrees_between(n, r) for r in there)
+            worst = builtins.max(worst, a)
             off += a > TOLERANCE
     for p, normals in s.items():
-        if p not in d:
+        there = in_d(p)
+        if not there:
             unmatched += len(normals)
             continue
         for n in normals:
-            back = max(back, min(angle(n, r) for r in d[p]))
+            back = builtins.max(back, builtins.min(degrees_between(n, r) for r in there))
     return worst, back, off, unmatched
+
+
+def has_ghost_cells(proxy):
+    """Whether any piece of proxy's output has ghost cells (what the data has, not what a filter
+    is expected to give: ParaView 5.13's Contour drops them)."""
+    proxy.UpdatePipeline()
+    data = servermanager.Fetch(proxy)
+    ghosts = data.GetCellData().GetArray("vtkGhostType")
+    return ghosts is not None and ghosts.GetRange()[1] > 0
 
 
 def filter_info(proxy, name):
@@ -224,9 +274,13 @@ for name, mesh, options in cases:
                              filter_info(ghosted, "NumberOfExchanges")))
         check(worst <= TOLERANCE and unmatched == 0, "%s with ghost cells: within %g degrees of serial (got %.3g, "
               "%d unmatched)" % (name, TOLERANCE, worst, unmatched))
-        check(filter_info(ghosted, "LastExchangeBytes") == 0 and filter_info(ghosted, "NumberOfExchanges") == 0,
-              "%s with ghost cells: no exchange (%d bytes, %d exchanges)"
-              % (name, filter_info(ghosted, "LastExchangeBytes"), filter_info(ghosted, "NumberOfExchanges")))
+        ghost_input = ExtractSurface(Input=GhostCellsGenerator(Input=redistributed))
+        if RANKS > 1 and has_ghost_cells(ghost_input):
+            check(filter_info(ghosted, "LastExchangeBytes") == 0 and filter_info(ghosted, "NumberOfExchanges") == 0,
+                  "%s with ghost cells: no exchange (%d bytes, %d exchanges)"
+                  % (name, filter_info(ghosted, "LastExchangeBytes"), filter_info(ghosted, "NumberOfExchanges")))
+        else:
+            print("np %d %s: the Ghost Cells Generator's surface has no ghost cells here" % (RANKS, name))
         check(filter_info(seams, "NumberOfExchanges") == before, "the pipeline without ghost cells did not re-execute")
     if name == "flipped-sphere":
         # The pointwise filters on the distributed, reoriented mesh equal serial.
@@ -276,7 +330,15 @@ print("np %d Wavelet -> Contour: max %.3g degrees from serial (serial to distrib
 check(unmatched == 0, "contour: the same points as serial (%d unmatched)" % unmatched)
 check(worst <= TOLERANCE and back <= TOLERANCE, "contour: within %g degrees of serial (got %.3g, %.3g)"
       % (TOLERANCE, worst, back))
-check(filter_info(distributed_contour, "LastExchangeBytes") == 0, "contour: the image's ghost cells are used, no exchange")
+contour_ghosts = has_ghost_cells(Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[CONTOUR],
+                                         ComputeScalars=0))
+print("np %d Wavelet -> Contour: the contour %s ghost cells" % (RANKS, "has" if contour_ghosts else "has no"))
+if contour_ghosts:
+    check(filter_info(distributed_contour, "LastExchangeBytes") == 0,
+          "contour: the image's ghost cells are used, no exchange")
+else:
+    check(RANKS == 1 or filter_info(distributed_contour, "LastExchangeBytes") > 0,
+          "contour without ghost cells: the seams are exchanged")
 
 view = CreateRenderView()
 view.ViewSize = li_testing.SCREENSHOT_SIZE
@@ -340,10 +402,11 @@ check(phong.max() <= max(surface.max(), 1.0 / 255) + 1e-9 and
 Delete(view)
 del view
 
-# --- Seams that cannot be matched: each rank moves its piece's points by its
-# own 1e-6 relative (a Programmable Filter), so the pieces' boundary points
-# share no coordinates. (A Sphere source's own pieces do share theirs: the
-# filter matches them.)
+# --- ParaView's own sources straight into Surface Normals: each rank makes
+# its own piece (the Sphere splits its meridians between the ranks and
+# computes each piece's seam meridian anew; ParaView 5.11's Cylinder source
+# makes the whole cylinder on rank 0). The serial run: the same source made
+# whole, from a one-piece file. Points matched by position within 1e-6.
 warnings = []
 
 
@@ -352,10 +415,119 @@ def on_warning(caller, event, message):
     warnings.append(message)
 
 
-moved = ProgrammableFilter(Input=ExtractSurface(Input=RedistributeDataSet(Input=XMLPolyDataReader(
-    FileName=[write_single_piece(sphere.GetOutput(), "sphere96x96")]))))
-moved.OutputDataSetType = "vtkPolyData"
-moved.Script = """
+def pieces_with_cells(proxy):
+    """How many ranks' pieces of proxy's output have cells (a Programmable Filter makes one point per such
+    piece; the fetched pieces are appended)."""
+    counter = ProgrammableFilter(Input=proxy)
+    counter.OutputDataSetType = "vtkPolyData"
+    counter.Script = """
+from vtkmodules.vtkCommonCore import vtkPoints
+points = vtkPoints()
+if self.GetInputDataObject(0, 0).GetNumberOfCells() > 0:
+    points.InsertNextPoint(0.0, 0.0, 0.0)
+self.GetOutputDataObject(0).SetPoints(points)
+"""
+    counter.UpdatePipeline()
+    return servermanager.Fetch(counter).GetNumberOfPoints()
+
+
+SOURCE_DISTANCE = 1e-6
+made = {}
+sphere_source = vtkSphereSource()
+sphere_source.SetThetaResolution(128)
+sphere_source.SetPhiResolution(128)
+made["Sphere"] = (sphere_source, lambda: Sphere(ThetaResolution=128, PhiResolution=128))
+cylinder_source = vtkCylinderSource()
+cylinder_source.SetResolution(128)
+made["Cylinder"] = (cylinder_source, lambda: Cylinder(Resolution=128))
+for label, (vtk_source, make) in made.items():
+    vtk_source.Update()
+    serial_source = fetch(SurfaceNormals(Input=XMLPolyDataReader(
+        FileName=[write_single_piece(vtk_source.GetOutput(), label.lower() + "-source")])))
+    # (Not named `source`: in pvbatch a Programmable Filter's script runs in this module and
+    # defines that name.)
+    made_source = make()
+    ranks_with_cells = pieces_with_cells(made_source)
+    normals = SurfaceNormals(Input=made_source)
+    normals.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+    del warnings[:]
+    worst, back, off, unmatched = compare(serial_source, fetch(normals), SOURCE_DISTANCE)
+    print("np %d %s source (%d of %d ranks make a piece) into Surface Normals: max %.3g degrees from serial "
+          "(serial to distributed %.3g), %d unmatched, rank 0 matched %d seam points, %d warning(s)"
+          % (RANKS, label, ranks_with_cells, RANKS, worst, back, unmatched, filter_info(normals, "LastSeamPoints"),
+             len(warnings)))
+    check(unmatched == 0, "%s source: every point has a serial twin and back (%d unmatched)" % (label, unmatched))
+    check(worst <= TOLERANCE and back <= TOLERANCE, "%s source: within %g degrees of serial at every point (got "
+          "%.3g and %.3g)" % (label, TOLERANCE, worst, back))
+    check(not warnings, "%s source: no warning (got %s)" % (label, warnings))
+    theirs = compare(serial_source, fetch(GenerateSurfaceNormals(Input=made_source)), SOURCE_DISTANCE)
+    print("np %d %s source into ParaView's Generate Surface Normals: max %.3g degrees from serial"
+          % (RANKS, label, theirs[0]))
+    if label == "Sphere" and ranks_with_cells > 1:
+        # Exact coordinates: the seam meridian's copies do not match.
+        normals.SeamTolerance = 0.0
+        del warnings[:]
+        worst, back, off, unmatched = compare(serial_source, fetch(normals), SOURCE_DISTANCE)
+        print("np %d Sphere source with Seam Tolerance 0 (exact coordinates): max %.3g degrees from serial, "
+              "%d warning(s): %s" % (RANKS, worst, len(warnings), warnings))
+        check(worst > 0.1, "Sphere source, exact coordinates: the seam meridian is off (%.3g degrees)" % worst)
+        check(len(warnings) == 1 and "match none of its points" in warnings[0],
+              "Sphere source, exact coordinates: one warning about the unmatched seam points (got %s)" % warnings)
+
+# --- CGAL's fandisk redistributed, every other rank's coordinates moved by
+# one unit in the last place (as pieces written by different programs can
+# be): within the tolerance, the serial answer; with exact coordinates not.
+if os.path.exists(fandisk_path):
+    nudged = ProgrammableFilter(Input=ExtractSurface(Input=RedistributeDataSet(Input=XMLPolyDataReader(
+        FileName=[write_single_piece(read_off(fandisk_path), "fandisk")]))))
+    nudged.OutputDataSetType = "vtkPolyData"
+    nudged.Script = """
+import numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtk
+piece = self.GetOutputDataObject(0)
+piece.ShallowCopy(self.GetInputDataObject(0, 0))
+rank = vtkMultiProcessController.GetGlobalController().GetLocalProcessId()
+if rank % 2 == 1 and piece.GetPoints() is not None:
+    x = vtk_to_numpy(piece.GetPoints().GetData())
+    moved = numpy.nextafter(x, numpy.inf)
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(moved, deep=1))
+    piece.SetPoints(points)
+"""
+    serial_fandisk = fetch(SurfaceNormals(Input=XMLPolyDataReader(
+        FileName=[write_single_piece(read_off(fandisk_path), "fandisk")])))
+    one_ulp = SurfaceNormals(Input=nudged)
+    one_ulp.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+    for tolerance in (1e-6, 0.0):
+        one_ulp.SeamTolerance = tolerance
+        del warnings[:]
+        worst, back, off, unmatched = compare(serial_fandisk, fetch(one_ulp), SOURCE_DISTANCE)
+        print("np %d fandisk, odd ranks moved by one ulp, Seam Tolerance %g: max %.3g degrees from serial (serial to "
+              "distributed %.3g), %d unmatched, %d warning(s)" % (RANKS, tolerance, worst, back, unmatched,
+                                                                  len(warnings)))
+        if tolerance > 0.0:
+            check(unmatched == 0 and worst <= TOLERANCE and back <= TOLERANCE and not warnings,
+                  "fandisk moved by one ulp: within %g degrees of serial, no warning (got %.3g, %.3g, %s)"
+                  % (TOLERANCE, worst, back, warnings))
+        elif RANKS > 1:
+            check(worst > 0.1 and len(warnings) == 1, "fandisk moved by one ulp, exact coordinates: off at the seams "
+                  "(%.3g degrees) with one warning (got %s)" % (worst, warnings))
+
+# --- Seams that cannot be matched: each rank moves its piece's points by its
+# own 1e-4 relative (a Programmable Filter), far beyond the tolerance, so the
+# pieces' boundary points lie on each other's boundaries but match none of
+# each other's points: one warning, with the count. Then only rank 1 moves
+# its points above z = 0.3: the rest of its seams match, and the warning
+# still comes, with the count of the points that do not.
+
+
+def moved_sphere(script):
+    moved = ProgrammableFilter(Input=ExtractSurface(Input=RedistributeDataSet(Input=XMLPolyDataReader(
+        FileName=[write_single_piece(sphere.GetOutput(), "sphere96x96")]))))
+    moved.OutputDataSetType = "vtkPolyData"
+    moved.Script = """
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 from vtkmodules.vtkCommonCore import vtkPoints
 piece = self.GetOutputDataObject(0)
@@ -366,24 +538,48 @@ if piece.GetPoints() is not None:
     points.DeepCopy(piece.GetPoints())
     for i in range(points.GetNumberOfPoints()):
         x = points.GetPoint(i)
-        points.SetPoint(i, [c * (1.0 + 1e-6 * (rank + 1)) for c in x])
+""" + script + """
     piece.SetPoints(points)
 """
-unmatched_normals = SurfaceNormals(Input=moved, Splitting=0)
-unmatched_normals.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+    return moved
+
+
+def unmatched_count(messages):
+    """The count the one unmatched-seams warning states (-1 without exactly that one warning)."""
+    found = [re.search(r"(\d+) piece boundary points", w) for w in messages
+             if "match none of its points" in w and "Ghost Cells Generator" in w]
+    return int(found[0].group(1)) if len(found) == 1 and found[0] and len(messages) == 1 else -1
+
+
+del warnings[:]
 seams.GetClientSideObject().AddObserver("WarningEvent", on_warning)
 seams.FeatureAngle = 31.0  # re-executes (Splitting is off: the same normals)
 seams.UpdatePipeline()
 check(not warnings, "no warning where the seams match (got %s)" % warnings)
-unmatched_normals.UpdatePipeline()
-print("np %d pieces moved apart: rank 0 matched %d seam points, %d warning(s): %s"
-      % (RANKS, filter_info(unmatched_normals, "LastSeamPoints"), len(warnings), warnings))
-matching = [w for w in warnings if "match no other process" in w and "Ghost Cells Generator" in w]
-check(len(matching) == 1 and len(warnings) == 1, "one warning that the seams cannot be matched, saying what to "
-      "add (got %s)" % warnings)
-sources = SurfaceNormals(Input=Sphere(ThetaResolution=64, PhiResolution=32), Splitting=0)
-sources.UpdatePipeline()
-print("np %d Sphere source pieces: rank 0 matched %d seam points" % (RANKS, filter_info(sources, "LastSeamPoints")))
+
+
+def moved_warnings(label, script):
+    """The warnings of Surface Normals (Splitting off) on the sphere moved by `script`; prints them."""
+    del warnings[:]
+    normals = SurfaceNormals(Input=moved_sphere(script), Splitting=0)
+    normals.GetClientSideObject().AddObserver("WarningEvent", on_warning)
+    normals.UpdatePipeline()
+    print("np %d %s: rank 0 matched %d seam points, %d warning(s): %s"
+          % (RANKS, label, filter_info(normals, "LastSeamPoints"), len(warnings), warnings))
+    return list(warnings), filter_info(normals, "LastSeamPoints")
+
+
+apart, _ = moved_warnings("pieces moved apart",
+                          "        points.SetPoint(i, [c * (1.0 + 1e-4 * (rank + 1)) for c in x])")
+check(unmatched_count(apart) > 0 if RANKS > 1 else not apart, "one warning that the seams cannot be matched, with "
+      "the count and what to add (got %s)" % apart)
+part, matched = moved_warnings("rank 1 moved above z = 0.3",
+                               "        points.SetPoint(i, [c * (1.0 + 1e-4) for c in x] if rank == 1 and x[2] > 0.3 "
+                               "else x)")
+if RANKS > 1:
+    check(matched > 0, "the rest of the seams match (%d seam points on rank 0)" % matched)
+    check(unmatched_count(part) > 0, "one warning with the count of the points that do not match, even though "
+          "others matched (got %s)" % part)
 
 # Under MPI neither sys.exit nor os._exit ends pvbatch cleanly (mpiexec reports
 # an improper exit): with no view alive, end normally to pass, raise to fail.
