@@ -10,6 +10,7 @@ li_add_gtest(TestCore
     TestEnvironment.cxx
     TestSurfaceNormals.cxx
     TestMeshTopology.cxx
+    TestSeamExchange.cxx
     Reference/ReferenceTopology.cxx
   LIBRARIES LocalIllumination::Core
   LABELS core)

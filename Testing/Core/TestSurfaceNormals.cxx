@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Face and point normals: accuracy against analytic normals on sphere meshes,
 // a stress corpus of degenerate input, determinism across thread counts, and
-// exact statistics.
+// exact statistics; the whole pipeline (li/SurfaceNormals.h) against the
+// reference topology, and a kept topology against a fresh one.
 #include "li/PointNormals.h"
+
+#include "CoreMeshes.h"
+#include "Reference/ReferenceTopology.h"
+#include "li/SurfaceNormals.h"
 
 #include "li/Vector.h"
 
@@ -14,9 +19,11 @@
 #include <cstring>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -35,29 +42,10 @@ constexpr NormalWeighting kWeightings[] = { NormalWeighting::Uniform,
   NormalWeighting::Max };
 
 // ---------------------------------------------------------------------------
-// Meshes (VTK-free): polygon cells in vtkCellArray layout, double points.
-struct Mesh
-{
-  std::vector<dvec3> points;
-  std::vector<std::int64_t> offsets{ 0 };
-  std::vector<std::int64_t> connectivity;
-  std::size_t Cells() const { return this->offsets.size() - 1; }
-  std::int64_t AddPoint(const dvec3& p)
-  {
-    this->points.push_back(p);
-    return static_cast<std::int64_t>(this->points.size()) - 1;
-  }
-  void AddCell(std::initializer_list<std::int64_t> ids)
-  {
-    this->connectivity.insert(this->connectivity.end(), ids.begin(), ids.end());
-    this->offsets.push_back(static_cast<std::int64_t>(this->connectivity.size()));
-  }
-  li::PolygonCells Cells2() const
-  {
-    return { { this->offsets.data(), this->offsets.size() },
-      { this->connectivity.data(), this->connectivity.size() } };
-  }
-};
+// Meshes (VTK-free): Testing/Core/CoreMeshes.h.
+using li::testing::BulgedCube;
+using li::testing::Mesh;
+using li::testing::UVSphere;
 
 /// Icosphere of radius r about c: 20 * 4^level triangles, each edge midpoint
 /// made once (no duplicated points), outward orientation.
@@ -177,44 +165,6 @@ Mesh Icosphere(int level, double r = 1.0, const dvec3& c = dvec3(0.0))
   for (std::size_t i = 0; i < m.offsets.size(); ++i)
   {
     m.offsets[i] = static_cast<std::int64_t>(3 * i);
-  }
-  return m;
-}
-
-/// UV sphere: two poles and nLat - 1 rings of nLon points (no seam
-/// duplicates), 2 nLon (nLat - 1) triangles.
-Mesh UVSphere(int nLon, int nLat, double r = 1.0, const dvec3& c = dvec3(0.0))
-{
-  Mesh m;
-  m.AddPoint(c + dvec3(0, 0, r));
-  for (int i = 1; i < nLat; ++i)
-  {
-    const double th = kPi * i / nLat;
-    for (int j = 0; j < nLon; ++j)
-    {
-      const double ph = 2 * kPi * j / nLon;
-      m.AddPoint(
-        c + r * dvec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
-    }
-  }
-  const std::int64_t south = m.AddPoint(c + dvec3(0, 0, -r));
-  const auto ring = [nLon](int i, int j) -> std::int64_t
-  { return 1 + (i - 1) * nLon + (j % nLon); };
-  for (int j = 0; j < nLon; ++j)
-  {
-    m.AddCell({ 0, ring(1, j), ring(1, j + 1) });
-  }
-  for (int i = 1; i + 1 < nLat; ++i)
-  {
-    for (int j = 0; j < nLon; ++j)
-    {
-      m.AddCell({ ring(i, j), ring(i + 1, j), ring(i + 1, j + 1) });
-      m.AddCell({ ring(i, j), ring(i + 1, j + 1), ring(i, j + 1) });
-    }
-  }
-  for (int j = 0; j < nLon; ++j)
-  {
-    m.AddCell({ south, ring(nLat - 1, j + 1), ring(nLat - 1, j) });
   }
   return m;
 }
@@ -1342,4 +1292,260 @@ TEST(SurfaceNormalsStatistics, PointsWithoutWeightTakeThePlainAverageOfTheirFace
   const Result<float> r = RunPoints<float, float>(m, NormalWeighting::Max, false, 2);
   EXPECT_EQ(r.stats.averagedPoints, 2u);
   EXPECT_LT(AngleBetween(dvec3(r.normals[1]), folded), 1e-6) << Str(r.normals[1]);
+}
+
+// ---------------------------------------------------------------------------
+// The whole pipeline (li/SurfaceNormals.h): against the first implementation
+// of the topology (Testing/Core/Reference) through the same kernels, and a
+// re-execution on a kept topology against a fresh one.
+namespace
+{
+using FloatPoints = std::vector<li::Vec3<float>>;
+
+FloatPoints FloatPointsOf(const Mesh& m)
+{
+  return FloatPoints(m.points.begin(), m.points.end());
+}
+
+/// The defaults' pipeline on the reference topology, serial: Consistency,
+/// face normals, the reference's split, Max point normals.
+struct PipelineOutput
+{
+  FloatPoints points;
+  std::vector<std::int64_t> connectivity;
+  FloatPoints normals;
+};
+
+PipelineOutput ReferencePipeline(const Mesh& m, const FloatPoints& points, double featureAngle)
+{
+  const li::PolygonCells cells = m.Cells2();
+  const li::reference::PolygonTopology topology(points.size(), cells);
+  std::vector<std::uint8_t> reversed(cells.Size());
+  li::reference::OrientConsistently(topology, true, reversed);
+  const std::vector<std::int64_t> oriented = li::reference::ReverseCells(cells, reversed);
+  const li::PolygonCells orientedCells{ cells.offsets, oriented };
+  FloatPoints faces(cells.Size());
+  li::FaceNormals<float, float>(points, orientedCells, faces, 1);
+  const li::reference::SharpEdgeSplit split =
+    li::reference::SplitSharpEdges<float>(topology, oriented, faces, featureAngle, 1);
+  PipelineOutput out;
+  for (const std::int64_t p : split.originalPoint)
+  {
+    out.points.push_back(points[static_cast<std::size_t>(p)]);
+  }
+  out.connectivity = split.connectivity;
+  out.normals.resize(out.points.size());
+  li::NormalsOptions options;
+  li::PointNormals<float, float>(
+    out.points, li::PolygonCells{ cells.offsets, out.connectivity }, options, out.normals);
+  return out;
+}
+
+/// The pipeline's output in the same form (the input's points when it added none).
+PipelineOutput PipelineOf(const li::SurfaceNormalsResult& result,
+  const li::SurfaceNormalsArrays<float, float>& arrays,
+  const FloatPoints& input)
+{
+  PipelineOutput out;
+  out.points = arrays.points.empty() ? input : arrays.points;
+  out.connectivity.assign(result.cells.connectivity.begin(), result.cells.connectivity.end());
+  out.normals = arrays.pointNormals;
+  return out;
+}
+
+::testing::AssertionResult SameOutput(const PipelineOutput& a, const PipelineOutput& b)
+{
+  if (a.points.size() != b.points.size() || a.normals.size() != b.normals.size())
+  {
+    return ::testing::AssertionFailure()
+      << a.points.size() << " and " << b.points.size() << " points, " << a.normals.size() << " and "
+      << b.normals.size() << " normals";
+  }
+  if (a.connectivity != b.connectivity)
+  {
+    return ::testing::AssertionFailure() << "the polygons differ";
+  }
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+  {
+    if (std::memcmp(&a.points[i], &b.points[i], sizeof(vec3)) != 0 ||
+      std::memcmp(&a.normals[i], &b.normals[i], sizeof(vec3)) != 0)
+    {
+      return ::testing::AssertionFailure()
+        << "point " << i << ": " << Str(a.points[i]) << " " << Str(a.normals[i]) << " against "
+        << Str(b.points[i]) << " " << Str(b.normals[i]);
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+/// A jittered lat-long sphere with random extra polygons over its points
+/// (fins on existing edges, repeated ids) and some cells flipped.
+Mesh StressSurface(unsigned seed)
+{
+  Mesh m = UVSphere(8 + 4 * static_cast<int>(seed), 5 + 2 * static_cast<int>(seed));
+  Jitter(m, 0.2, seed);
+  std::mt19937 rng(seed);
+  const auto n = static_cast<std::int64_t>(m.points.size());
+  std::uniform_int_distribution<std::int64_t> point(0, n - 1);
+  std::uniform_int_distribution<std::size_t> anyCell(0, m.Cells() - 1);
+  for (int extra = 0; extra < 6 * static_cast<int>(seed); ++extra)
+  {
+    const std::size_t c = anyCell(rng);
+    const std::int64_t a = m.connectivity[static_cast<std::size_t>(m.offsets[c])];
+    const std::int64_t b = m.connectivity[static_cast<std::size_t>(m.offsets[c]) + 1];
+    if (extra % 2 == 0)
+    {
+      m.AddCell({ a, b, point(rng) }); // a fin
+    }
+    else
+    {
+      m.AddCell({ a, point(rng), point(rng), a, b }); // repeated id
+    }
+  }
+  std::bernoulli_distribution coin(0.3);
+  for (std::size_t c = 0; c < m.Cells(); ++c)
+  {
+    if (coin(rng))
+    {
+      std::reverse(
+        m.connectivity.begin() + m.offsets[c], m.connectivity.begin() + m.offsets[c + 1]);
+    }
+  }
+  return m;
+}
+
+} // namespace
+
+TEST(SurfaceNormalsPipeline, DefaultsEqualTheReferenceForAnyThreadCount)
+{
+  for (unsigned seed = 1; seed <= 5; ++seed)
+  {
+    const Mesh m = StressSurface(seed);
+    const FloatPoints points = FloatPointsOf(m);
+    const PipelineOutput expected = ReferencePipeline(m, points, 30.0);
+    for (const unsigned threads : { 1u, 2u, 3u })
+    {
+      li::SurfaceNormalsSettings settings;
+      settings.threads = threads;
+      li::SurfaceNormalsTopology topology;
+      topology.Reset(points.size(), m.Cells2());
+      li::SurfaceNormalsArrays<float, float> arrays;
+      const li::SurfaceNormalsResult result =
+        li::SurfaceNormals<float, float>(settings, topology, points, arrays);
+      ASSERT_EQ(result.status, li::SurfaceNormalsStatus::Ok);
+      EXPECT_TRUE(SameOutput(PipelineOf(result, arrays, points), expected))
+        << "seed " << seed << ", " << threads << " threads";
+      EXPECT_GT(result.reversedCells, 0u) << "seed " << seed;
+      EXPECT_EQ(result.numberOfPoints, expected.points.size());
+      EXPECT_EQ(result.splitPoints, expected.points.size() - points.size());
+    }
+  }
+}
+
+TEST(SurfaceNormalsPipeline, AKeptTopologyReusesTheSplitUntilAnEdgeChangesItsClass)
+{
+  const Mesh cube = BulgedCube(12, 0.05);
+  FloatPoints points = FloatPointsOf(cube);
+  li::SurfaceNormalsSettings settings;
+  li::SurfaceNormalsTopology kept;
+  kept.Reset(points.size(), cube.Cells2());
+  li::SurfaceNormalsArrays<float, float> arrays;
+  const auto fresh = [&]
+  {
+    li::SurfaceNormalsTopology topology;
+    topology.Reset(points.size(), cube.Cells2());
+    li::SurfaceNormalsArrays<float, float> out;
+    const li::SurfaceNormalsResult result =
+      li::SurfaceNormals<float, float>(settings, topology, points, out);
+    return PipelineOf(result, out, points);
+  };
+  li::SurfaceNormalsResult first = li::SurfaceNormals<float, float>(settings, kept, points, arrays);
+  EXPECT_FALSE(first.splitReused);
+  EXPECT_EQ(first.splitPoints, 8u * 2u + 12u * (12u - 1u)); // corners 3 copies, edges 2
+  const std::uint64_t version = first.cellsVersion;
+  EXPECT_NE(version, 0u);
+  // A smooth deformation (a twist of up to 2 degrees): every edge keeps its class.
+  for (int step = 1; step <= 3; ++step)
+  {
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      const dvec3 p = cube.points[i];
+      const double a = 0.012 * step * p.z;
+      points[i] = vec3(
+        dvec3(p.x * std::cos(a) - p.y * std::sin(a), p.x * std::sin(a) + p.y * std::cos(a), p.z));
+    }
+    const li::SurfaceNormalsResult moved =
+      li::SurfaceNormals<float, float>(settings, kept, points, arrays);
+    EXPECT_TRUE(moved.splitReused) << "step " << step;
+    EXPECT_EQ(moved.cellsVersion, version) << "step " << step;
+    EXPECT_TRUE(SameOutput(PipelineOf(moved, arrays, points), fresh())) << "step " << step;
+  }
+  // One corner pulled out along its diagonal until the three faces around it
+  // meet at a smooth enough angle there: classes change, the split is redone.
+  const auto corner = static_cast<std::size_t>(std::distance(cube.points.begin(),
+    std::max_element(cube.points.begin(),
+      cube.points.end(),
+      [](const dvec3& a, const dvec3& b) { return a.x + a.y + a.z < b.x + b.y + b.z; })));
+  points[corner] = vec3(dvec3(points[corner]) * 1.6);
+  const li::SurfaceNormalsResult changed =
+    li::SurfaceNormals<float, float>(settings, kept, points, arrays);
+  EXPECT_FALSE(changed.splitReused);
+  EXPECT_NE(changed.cellsVersion, version);
+  EXPECT_NE(changed.splitPoints, first.splitPoints);
+  EXPECT_TRUE(SameOutput(PipelineOf(changed, arrays, points), fresh()));
+  // And back: the first classes again, a new split (the last one was the pulled corner's).
+  points = FloatPointsOf(cube);
+  const li::SurfaceNormalsResult back =
+    li::SurfaceNormals<float, float>(settings, kept, points, arrays);
+  EXPECT_FALSE(back.splitReused);
+  EXPECT_EQ(back.splitPoints, first.splitPoints);
+  EXPECT_TRUE(SameOutput(PipelineOf(back, arrays, points), fresh()));
+  // A new orientation (FlipNormals) redoes the split on the flipped polygons.
+  settings.flipNormals = true;
+  const li::SurfaceNormalsResult flipped =
+    li::SurfaceNormals<float, float>(settings, kept, points, arrays);
+  EXPECT_FALSE(flipped.splitReused);
+  EXPECT_EQ(flipped.reversedCells, cube.Cells());
+  EXPECT_TRUE(SameOutput(PipelineOf(flipped, arrays, points), fresh()));
+}
+
+TEST(SurfaceNormalsPipeline, StopsOnAbortAndOnMissingStorage)
+{
+  const Mesh m = StressSurface(2);
+  const FloatPoints points = FloatPointsOf(m);
+  struct Stopping : li::SurfaceNormalsArrays<float, float>
+  {
+    double stopAt = 2.0;
+    bool starve = false;
+    std::vector<double> seen;
+    bool Progress(double f) override
+    {
+      this->seen.push_back(f);
+      return f < this->stopAt;
+    }
+    li::Span<li::Vec3<float>> PointNormals(std::size_t n) override
+    {
+      return this->starve ? li::Span<li::Vec3<float>>()
+                          : li::SurfaceNormalsArrays<float, float>::PointNormals(n);
+    }
+  };
+  li::SurfaceNormalsSettings settings;
+  const auto run = [&](Stopping& out)
+  {
+    li::SurfaceNormalsTopology topology;
+    topology.Reset(points.size(), m.Cells2());
+    return li::SurfaceNormals<float, float>(settings, topology, points, out).status;
+  };
+  for (const double stopAt : { 0.25, 0.45, 0.6 })
+  {
+    Stopping out;
+    out.stopAt = stopAt;
+    EXPECT_EQ(run(out), li::SurfaceNormalsStatus::Aborted);
+    EXPECT_EQ(out.seen.back(), stopAt);
+    EXPECT_TRUE(out.pointNormals.empty()) << "stopped at " << stopAt;
+  }
+  Stopping out;
+  out.starve = true;
+  EXPECT_EQ(run(out), li::SurfaceNormalsStatus::OutOfMemory);
+  EXPECT_EQ(out.seen, (std::vector<double>{ 0.25, 0.45, 0.6 }));
 }
