@@ -32,6 +32,7 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkStripper.h"
+#include "vtkTessellatedBoxSource.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -39,6 +40,7 @@
 #include "BenchVtkMesh.h"
 #include "Reference/ReferenceTopology.h"
 #include "li/MeshTopology.h"
+#include "li/SurfaceNormals.h"
 
 #ifdef LI_HAVE_GHOST_CELLS_GENERATOR
 #include "vtkGhostCellsGenerator.h"
@@ -52,6 +54,8 @@
 #include <cmath>
 #include <cstring>
 #include <cstdint>
+#include <functional>
+#include <iterator>
 #include <map>
 #include <random>
 #include <string>
@@ -1729,4 +1733,313 @@ TEST(SurfaceNormals, ChangedParametersReuseTheTopologyAndAgreeWithAFreshFilter)
   check("NonManifoldTraversal off");
   f->FlipNormalsOn();
   check("FlipNormals");
+}
+
+// --- The core pipeline, called without VTK, is the filter -----------------------
+namespace
+{
+/// The filter's settings as the core's.
+li::SurfaceNormalsSettings SettingsOf(vtkSurfaceNormals* f)
+{
+  li::SurfaceNormalsSettings s;
+  s.weighting = static_cast<li::NormalWeighting>(f->GetWeightingMode());
+  s.computePointNormals = f->GetComputePointNormals();
+  s.computeCellNormals = f->GetComputeCellNormals();
+  s.splitting = f->GetSplitting();
+  s.featureAngle = f->GetFeatureAngle();
+  s.consistency = f->GetConsistency();
+  s.autoOrientNormals = f->GetAutoOrientNormals();
+  s.flipNormals = f->GetFlipNormals();
+  s.nonManifoldTraversal = f->GetNonManifoldTraversal();
+  s.reportInvalid = f->GetReportInvalid();
+  s.threads = static_cast<unsigned>(f->GetNumberOfThreads());
+  return s;
+}
+
+template<typename T>
+::testing::AssertionResult SameValues(vtkDataArray* array, const T* values, std::size_t n)
+{
+  if (!array || static_cast<std::size_t>(array->GetNumberOfValues()) != n)
+  {
+    return ::testing::AssertionFailure()
+      << (array ? std::to_string(array->GetNumberOfValues()) : std::string("no")) << " values, "
+      << n << " expected";
+  }
+  if (std::memcmp(array->GetVoidPointer(0), values, n * sizeof(T)) != 0)
+  {
+    return ::testing::AssertionFailure() << "the values differ";
+  }
+  return ::testing::AssertionSuccess();
+}
+} // namespace
+
+TEST(SurfaceNormals, TheCorePipelineOnPlainArraysIsTheFilter)
+{
+  // li::SurfaceNormals on the mesh's own arrays (no VTK object in the call)
+  // against vtkSurfaceNormals on the same mesh, bit for bit, for several
+  // settings: the same points, polygons, normals and masks.
+  std::vector<std::pair<std::string, bench::Mesh>> meshes;
+  for (const char* name : { "fandisk", "mech-holes-shark", "mpi", "double-torus-example" })
+  {
+    try
+    {
+      meshes.emplace_back(
+        name, bench::ReadOff(std::string(LI_REAL_MESHES) + "/" + name + ".off", name));
+    }
+    catch (const std::exception& e)
+    {
+      ADD_FAILURE() << e.what() << " (Scripts/setup.sh unpacks CGAL's meshes)";
+    }
+  }
+  bench::Mesh scrambled = bench::UVSphere(24);
+  FlipEveryThirdCell(scrambled);
+  meshes.emplace_back("scrambled sphere", scrambled);
+  const std::function<void(vtkSurfaceNormals*)> configurations[] = {
+    [](vtkSurfaceNormals*) {},
+    [](vtkSurfaceNormals* f)
+    {
+      f->SetWeightingModeToUniform();
+      f->ComputeCellNormalsOn();
+      f->ReportInvalidOn();
+      f->SetFeatureAngle(60);
+    },
+    [](vtkSurfaceNormals* f)
+    {
+      f->AutoOrientNormalsOn();
+      f->FlipNormalsOn();
+      f->SetWeightingModeToAngle();
+      f->SetNumberOfThreads(2);
+    },
+    [](vtkSurfaceNormals* f)
+    {
+      f->NonManifoldTraversalOff();
+      f->ConsistencyOff();
+      f->SetWeightingModeToArea();
+      f->ComputeCellNormalsOn();
+    },
+  };
+  for (auto& [name, mesh] : meshes)
+  {
+    vtkSmartPointer<vtkPolyData> input = bench::WrapMesh(mesh);
+    for (std::size_t k = 0; k < std::size(configurations); ++k)
+    {
+      const std::string what = name + ", configuration " + std::to_string(k);
+      vtkNew<vtkSurfaceNormals> f;
+      configurations[k](f);
+      vtkNew<EventCounter> quiet; // the degenerate polygons' warnings
+      f->AddObserver(vtkCommand::WarningEvent, quiet);
+      vtkSmartPointer<vtkPolyData> out = RunFilter(f, input);
+
+      li::SurfaceNormalsTopology topology;
+      topology.Reset(mesh.points.size(), { mesh.offsets, mesh.connectivity });
+      li::SurfaceNormalsArrays<float, float> core;
+      const li::SurfaceNormalsResult result =
+        li::SurfaceNormals<float, float>(SettingsOf(f), topology, mesh.points, core);
+      ASSERT_EQ(result.status, li::SurfaceNormalsStatus::Ok) << what;
+      const std::vector<glm::vec3>& points = core.points.empty() ? mesh.points : core.points;
+      EXPECT_TRUE(SameValues(out->GetPoints()->GetData(), &points.data()->x, 3 * points.size()))
+        << what << ": points";
+      vtkCellArray* polys = out->GetPolys();
+      ASSERT_TRUE(polys->IsStorage64Bit()) << what;
+      EXPECT_TRUE(SameValues(polys->GetConnectivityArray64(),
+        result.cells.connectivity.data(),
+        result.cells.connectivity.size()))
+        << what << ": polygons";
+      EXPECT_TRUE(SameValues(out->GetPointData()->GetNormals(),
+        &core.pointNormals.data()->x,
+        3 * core.pointNormals.size()))
+        << what << ": point normals";
+      if (f->GetComputeCellNormals())
+      {
+        EXPECT_TRUE(SameValues(out->GetCellData()->GetNormals(),
+          &core.cellNormals.data()->x,
+          3 * core.cellNormals.size()))
+          << what << ": cell normals";
+      }
+      if (f->GetReportInvalid())
+      {
+        EXPECT_TRUE(SameValues(out->GetPointData()->GetArray("InvalidNormals"),
+          core.invalidPoints.data(),
+          core.invalidPoints.size()))
+          << what << ": point mask";
+        EXPECT_TRUE(SameValues(out->GetCellData()->GetArray("InvalidNormals"),
+          core.invalidCells.data(),
+          core.invalidCells.size()))
+          << what << ": cell mask";
+      }
+      EXPECT_EQ(f->GetNumberOfSplitPoints(), static_cast<vtkIdType>(result.splitPoints)) << what;
+      EXPECT_EQ(f->GetNumberOfReversedCells(), static_cast<vtkIdType>(result.reversedCells))
+        << what;
+      EXPECT_EQ(f->GetNumberOfDegenerateCells(), static_cast<vtkIdType>(result.degenerateCells))
+        << what;
+    }
+  }
+}
+
+// --- A deforming mesh ----------------------------------------------------------
+namespace
+{
+/// The bulged, tessellated box: sharp edges and many split points.
+vtkSmartPointer<vtkPolyData> BulgedBox(int level)
+{
+  vtkNew<vtkTessellatedBoxSource> box;
+  box->SetLevel(level);
+  box->QuadsOff();
+  box->DuplicateSharedPointsOff();
+  box->SetBounds(-1.0, 1.0, -0.7, 0.7, -0.5, 0.5);
+  box->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(box->GetOutput());
+  vtkPoints* points = mesh->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    const double s = 1.0 + 0.1 * std::cos(x[0]) * std::cos(x[1]) * std::cos(x[2]);
+    points->SetPoint(i, s * x[0], s * x[1], s * x[2]);
+  }
+  return mesh;
+}
+
+/// The mesh's points turned about z by `degrees` times z (a twist).
+void Twist(vtkPolyData* mesh, const std::vector<glm::dvec3>& rest, double degrees)
+{
+  vtkPoints* points = mesh->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    const glm::dvec3& p = rest[static_cast<std::size_t>(i)];
+    const double a = degrees * M_PI / 180.0 * p.z;
+    points->SetPoint(
+      i, p.x * std::cos(a) - p.y * std::sin(a), p.x * std::sin(a) + p.y * std::cos(a), p.z);
+  }
+  points->Modified();
+}
+
+/// Points, polygons and normals of two outputs are the same, bit for bit.
+::testing::AssertionResult SameOutputs(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return ::testing::AssertionFailure()
+      << a->GetNumberOfPoints() << " and " << b->GetNumberOfPoints() << " points";
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    if (Point(a, i) != Point(b, i) ||
+      Tuple(a->GetPointData()->GetNormals(), i) != Tuple(b->GetPointData()->GetNormals(), i))
+    {
+      return ::testing::AssertionFailure() << "point " << i;
+    }
+  }
+  if (CellsOf(a->GetPolys()) != CellsOf(b->GetPolys()))
+  {
+    return ::testing::AssertionFailure() << "the polygons differ";
+  }
+  return ::testing::AssertionSuccess();
+}
+} // namespace
+
+TEST(SurfaceNormals, ADeformingMeshReusesTheSplitAndItsPolygonsUntilAnEdgeChangesClass)
+{
+  // 32-bit cells (converted), 64-bit cells (viewed), and the same mesh as
+  // strips (decomposed): each time the twist keeps every edge's class, and
+  // pulling a corner out makes edges around it smooth.
+  for (const int variant : { 0, 1, 2 })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = BulgedBox(8);
+    if (variant == 1)
+    {
+      vtkNew<vtkCellArray> wide;
+      wide->Use64BitStorage();
+      wide->DeepCopy(mesh->GetPolys());
+      mesh->SetPolys(wide);
+    }
+    else if (variant == 2)
+    {
+      vtkNew<vtkStripper> stripper;
+      stripper->SetInputData(mesh);
+      stripper->Update();
+      mesh->ShallowCopy(stripper->GetOutput());
+      ASSERT_GT(mesh->GetNumberOfStrips(), 0);
+    }
+    const std::string what = variant == 0 ? "32-bit" : (variant == 1 ? "64-bit" : "strips");
+    std::vector<glm::dvec3> rest;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      rest.push_back(Point(mesh, i));
+    }
+    vtkNew<vtkSurfaceNormals> f;
+    vtkSmartPointer<vtkPolyData> first = vtkSmartPointer<vtkPolyData>::New();
+    first->DeepCopy(RunFilter(f, mesh));
+    vtkSmartPointer<vtkCellArray> polys = f->GetOutput()->GetPolys();
+    ASSERT_GT(f->GetNumberOfSplitPoints(), 0) << what;
+    for (const double twist : { 1.0, 2.0, 3.0 })
+    {
+      Twist(mesh, rest, twist);
+      vtkSmartPointer<vtkPolyData> out = RunFilter(f, mesh);
+      EXPECT_EQ(f->GetNumberOfReusedTopologies(), 1) << what;
+      EXPECT_EQ(out->GetPolys(), polys) << what << ", twist " << twist << ": the split is reused";
+      EXPECT_TRUE(SameOutputs(out, Fresh(mesh))) << what << ", twist " << twist;
+      EXPECT_NE(Point(out, 0), Point(first, 0)) << what << ": the points moved";
+    }
+    // The corner at (1, 0.7, 0.5) pulled out along its diagonal: the faces
+    // around it turn towards each other and their edges there become smooth.
+    vtkPoints* points = mesh->GetPoints();
+    vtkIdType corner = 0;
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      const glm::dvec3 p = rest[static_cast<std::size_t>(i)];
+      if (p.x + p.y + p.z > rest[static_cast<std::size_t>(corner)].x +
+          rest[static_cast<std::size_t>(corner)].y + rest[static_cast<std::size_t>(corner)].z)
+      {
+        corner = i;
+      }
+    }
+    const glm::dvec3 c = rest[static_cast<std::size_t>(corner)] * 1.5;
+    points->SetPoint(corner, c.x, c.y, c.z);
+    points->Modified();
+    vtkSmartPointer<vtkPolyData> changed = RunFilter(f, mesh);
+    EXPECT_EQ(f->GetNumberOfReusedTopologies(), 1) << what;
+    EXPECT_NE(changed->GetPolys(), polys) << what << ": a class changed, the split is redone";
+    EXPECT_NE(changed->GetNumberOfPoints(), first->GetNumberOfPoints()) << what;
+    EXPECT_TRUE(SameOutputs(changed, Fresh(mesh))) << what << ", pulled corner";
+  }
+}
+
+TEST(SurfaceNormals, AConnectivityReallocatedWithoutModifiedIsNotReadAgain)
+{
+  // The input's connectivity buffer is reallocated in place (the array
+  // object and the cell array's modification time unchanged), as a filter
+  // that rewrites cells upstream may do: the kept topology must not read
+  // the buffer it viewed (AddressSanitizer, Scripts/sanitize.sh, sees such a
+  // read), and a rewrite that came with it must be seen.
+  for (const bool rewrite : { false, true })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = BulgedBox(6);
+    vtkNew<vtkCellArray> wide;
+    wide->Use64BitStorage();
+    wide->DeepCopy(mesh->GetPolys());
+    mesh->SetPolys(wide);
+    vtkNew<vtkSurfaceNormals> f;
+    RunFilter(f, mesh);
+    vtkTypeInt64Array* connectivity = wide->GetConnectivityArray64();
+    const vtkMTimeType time = wide->GetMTime();
+    const vtkIdType n = connectivity->GetNumberOfValues();
+    const void* before = connectivity->GetVoidPointer(0);
+    connectivity->Resize(4 * n); // a new buffer; the old one is freed
+    connectivity->SetNumberOfValues(n);
+    connectivity->Squeeze(); // and again, to its size
+    ASSERT_NE(connectivity->GetVoidPointer(0), before);
+    if (rewrite)
+    {
+      // One triangle flipped (not the first: Consistency keeps cell 0's orientation).
+      std::swap(connectivity->GetPointer(0)[4], connectivity->GetPointer(0)[5]);
+    }
+    ASSERT_EQ(wide->GetMTime(), time) << "the cell array does not know";
+    f->Modified(); // re-executes (as a changed parameter would), the cells' key unchanged
+    vtkSmartPointer<vtkPolyData> out = RunFilter(f, mesh);
+    EXPECT_EQ(f->GetNumberOfReusedTopologies(), 0) << "rewrite " << rewrite;
+    EXPECT_EQ(f->GetNumberOfReversedCells(), rewrite ? 1 : 0);
+    EXPECT_TRUE(SameOutputs(out, Fresh(mesh))) << "rewrite " << rewrite;
+  }
 }
