@@ -12,8 +12,8 @@ set(classes
 vtk_module_add_module(LocalIllumination::Filters
   CLASSES ${classes}
   HEADERS EnvironmentInput.h PhongMapping.h
-  SOURCES EnvironmentInput.cxx PhongMapping.cxx LightingInputs.cxx ArrayRecycler.cxx ControllerCommunicator.cxx
-  PRIVATE_HEADERS ArrayRecycler.h CompositeLeaves.h LightingInputs.h NormalsOutput.h ControllerCommunicator.h
+  SOURCES EnvironmentInput.cxx PhongMapping.cxx LightingInputs.cxx ArrayRecycler.cxx ControllerCommunicator.cxx PolyDataArrays.cxx
+  PRIVATE_HEADERS ArrayRecycler.h CompositeLeaves.h LightingInputs.h NormalsOutput.h ControllerCommunicator.h PolyDataArrays.h
     VtkCompatibility.h)
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})

@@ -4,17 +4,16 @@
 #include "ArrayRecycler.h"
 #include "ControllerCommunicator.h"
 #include "NormalsOutput.h"
+#include "PolyDataArrays.h"
 #include "VtkCompatibility.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
@@ -25,7 +24,6 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -34,7 +32,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <sstream>
 #include <type_traits>
@@ -42,85 +39,13 @@
 
 namespace
 {
-static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "64-bit ids");
-
-/// A vtkCellArray as li::PolygonCells: a view of its 64-bit storage, or a
-/// converted copy of its 32-bit storage (in `offsets`, `connectivity`).
-li::PolygonCells ViewCells(vtkCellArray* array,
-  std::vector<std::int64_t>& offsets,
-  std::vector<std::int64_t>& connectivity)
-{
-  offsets.clear();
-  connectivity.clear();
-  if (!array || array->GetNumberOfCells() == 0)
-  {
-    return {};
-  }
-  if (array->IsStorage64Bit())
-  {
-    vtkTypeInt64Array* o = array->GetOffsetsArray64();
-    vtkTypeInt64Array* c = array->GetConnectivityArray64();
-    return { { reinterpret_cast<const std::int64_t*>(o->GetPointer(0)),
-               static_cast<std::size_t>(o->GetNumberOfValues()) },
-      { reinterpret_cast<const std::int64_t*>(c->GetPointer(0)),
-        static_cast<std::size_t>(c->GetNumberOfValues()) } };
-  }
-  vtkTypeInt32Array* o = array->GetOffsetsArray32();
-  vtkTypeInt32Array* c = array->GetConnectivityArray32();
-  offsets.assign(o->GetPointer(0), o->GetPointer(0) + o->GetNumberOfValues());
-  connectivity.assign(c->GetPointer(0), c->GetPointer(0) + c->GetNumberOfValues());
-  return { offsets, connectivity };
-}
-
-/// What the topology of a cell array reads: its storage's buffers, by
-/// address and size (a buffer reallocated without Modified() differs).
-struct StorageKey
-{
-  const void* offsets = nullptr;
-  const void* connectivity = nullptr;
-  vtkIdType offsetValues = 0;
-  vtkIdType connectivityValues = 0;
-  bool is64 = false;
-  bool operator==(const StorageKey& o) const
-  {
-    return this->offsets == o.offsets && this->connectivity == o.connectivity &&
-      this->offsetValues == o.offsetValues && this->connectivityValues == o.connectivityValues &&
-      this->is64 == o.is64;
-  }
-};
-
-StorageKey KeyOf(vtkCellArray* array)
-{
-  StorageKey key;
-  if (array)
-  {
-    vtkDataArray* o = array->GetOffsetsArray();
-    vtkDataArray* c = array->GetConnectivityArray();
-    key.offsets = o->GetVoidPointer(0);
-    key.connectivity = c->GetVoidPointer(0);
-    key.offsetValues = o->GetNumberOfValues();
-    key.connectivityValues = c->GetNumberOfValues();
-    key.is64 = array->IsStorage64Bit();
-  }
-  return key;
-}
-
-/// A new 64-bit id array holding a copy of `values` (huge pages from 2 MiB).
-vtkSmartPointer<vtkDataArray> NewIdArray(li::Span<const std::int64_t> values, unsigned threads)
-{
-  vtkSmartPointer<vtkDataArray> array = li::vtk::detail::ArrayRecycler::NewArray(
-    VTK_TYPE_INT64, nullptr, 1, static_cast<vtkIdType>(values.size()));
-  if (!array)
-  {
-    return nullptr;
-  }
-  auto* out = static_cast<std::int64_t*>(array->GetVoidPointer(0));
-  li::ParallelRanges(values.size(),
-    threads,
-    [&](unsigned, std::size_t begin, std::size_t end)
-    { std::copy(values.begin() + begin, values.begin() + end, out + begin); });
-  return array;
-}
+using li::vtk::detail::CopyCellData;
+using li::vtk::detail::FloatOrDoublePoints;
+using li::vtk::detail::GatherPointData;
+using li::vtk::detail::KeyOf;
+using li::vtk::detail::NewIdArray;
+using li::vtk::detail::StorageKey;
+using li::vtk::detail::ViewCells;
 
 template<typename T>
 using ArrayOf = std::conditional_t<std::is_same<T, float>::value, vtkFloatArray, vtkDoubleArray>;
@@ -146,137 +71,6 @@ li::NormalWeighting Weighting(int mode)
     default:
       return li::NormalWeighting::Max;
   }
-}
-
-/// The input's points as float or double xyz: the input's own when they are
-/// contiguous float or double, else a double copy.
-vtkSmartPointer<vtkPoints> FloatOrDoublePoints(vtkPolyData* input)
-{
-  vtkSmartPointer<vtkPoints> points = input->GetPoints();
-  if (!points || vtkFloatArray::FastDownCast(points->GetData()) ||
-    vtkDoubleArray::FastDownCast(points->GetData()))
-  {
-    return points;
-  }
-  auto converted = vtkSmartPointer<vtkPoints>::New();
-  converted->SetDataTypeToDouble();
-  const vtkIdType n = points->GetNumberOfPoints();
-  converted->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    converted->SetPoint(i, points->GetPoint(i));
-  }
-  return converted;
-}
-
-/**
- * The point data of the input for the split points: output point i gets
- * input point originalPoint[i]'s tuple of every array. Arrays with a plain
- * memory layout are gathered tuple by tuple with memcpy on `threads`
- * threads; others go through vtkAbstractArray::InsertTuples. Attribute flags
- * (active scalars, normals, ...) and the copy flags follow
- * vtkDataSetAttributes::CopyAllocate.
- */
-void GatherPointData(vtkPointData* in,
-  vtkPointData* out,
-  li::Span<const std::int64_t> originalPoint,
-  unsigned threads)
-{
-  const auto n = static_cast<vtkIdType>(originalPoint.size());
-  out->CopyAllocate(in, n);
-  // The id lists of the generic copies, made once when one needs them.
-  vtkSmartPointer<vtkIdList> from;
-  vtkSmartPointer<vtkIdList> to;
-  const auto idLists = [&]
-  {
-    if (from)
-    {
-      return;
-    }
-    from = vtkSmartPointer<vtkIdList>::New();
-    to = vtkSmartPointer<vtkIdList>::New();
-    from->SetNumberOfIds(n);
-    to->SetNumberOfIds(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      from->SetId(i, static_cast<vtkIdType>(originalPoint[static_cast<std::size_t>(i)]));
-      to->SetId(i, i);
-    }
-  };
-  for (int a = 0; a < out->GetNumberOfArrays(); ++a)
-  {
-    vtkAbstractArray* target = out->GetAbstractArray(a);
-    vtkAbstractArray* source =
-      target->GetName() ? in->GetAbstractArray(target->GetName()) : nullptr;
-    if (!source)
-    {
-      // An unnamed array cannot be matched: the generic copy for everything.
-      out->Initialize();
-      out->CopyAllocate(in, n);
-      idLists();
-      out->CopyData(in, from, to);
-      return;
-    }
-    target->SetNumberOfTuples(n);
-    auto* plainSource = vtkDataArray::SafeDownCast(source);
-    auto* plainTarget = vtkDataArray::SafeDownCast(target);
-    if (plainSource && plainTarget && plainSource->HasStandardMemoryLayout() &&
-      plainTarget->HasStandardMemoryLayout() &&
-      plainSource->GetDataType() == plainTarget->GetDataType() &&
-      plainSource->GetNumberOfComponents() == plainTarget->GetNumberOfComponents())
-    {
-      const std::size_t bytes = static_cast<std::size_t>(plainSource->GetNumberOfComponents()) *
-        static_cast<std::size_t>(plainSource->GetDataTypeSize());
-      const auto* src = static_cast<const unsigned char*>(plainSource->GetVoidPointer(0));
-      auto* dst = static_cast<unsigned char*>(plainTarget->GetVoidPointer(0));
-      li::ParallelRanges(originalPoint.size(),
-        li::ResolveThreads(threads, originalPoint.size()),
-        [&](unsigned, std::size_t begin, std::size_t end)
-        {
-          for (std::size_t i = begin; i < end; ++i)
-          {
-            std::memcpy(
-              dst + i * bytes, src + static_cast<std::size_t>(originalPoint[i]) * bytes, bytes);
-          }
-        });
-      continue;
-    }
-    idLists();
-    target->SetNumberOfTuples(0);
-    target->InsertTuples(to, from, source);
-  }
-}
-
-/**
- * The cell data of the output: the input's, each triangle of a strip (output
- * after the polygons, stripOfTriangle[i] its strip) getting its strip's.
- */
-void CopyCellData(vtkPolyData* input,
-  vtkCellData* outCD,
-  const std::vector<vtkIdType>& stripOfTriangle)
-{
-  vtkCellData* inCD = input->GetCellData();
-  if (input->GetNumberOfStrips() == 0)
-  {
-    outCD->PassData(inCD);
-    return;
-  }
-  // Verts, lines and polygons keep their ids; each strip triangle copies its strip.
-  const vtkIdType firstStrip =
-    input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfPolys();
-  const vtkIdType numOutCells = firstStrip + static_cast<vtkIdType>(stripOfTriangle.size());
-  outCD->CopyAllocate(inCD, numOutCells);
-  vtkNew<vtkIdList> from;
-  vtkNew<vtkIdList> to;
-  from->SetNumberOfIds(numOutCells);
-  to->SetNumberOfIds(numOutCells);
-  for (vtkIdType i = 0; i < numOutCells; ++i)
-  {
-    from->SetId(i,
-      i < firstStrip ? i : firstStrip + stripOfTriangle[static_cast<std::size_t>(i - firstStrip)]);
-    to->SetId(i, i);
-  }
-  outCD->CopyData(inCD, from, to);
 }
 
 /**
