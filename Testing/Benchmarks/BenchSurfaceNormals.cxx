@@ -9,6 +9,7 @@
 //                            [--mesh SPEC]... [--ours-only] [--command TEXT]
 //                            [--defaults-only] [--meshes DIR]
 //                            [--defaults-mesh NAME]... [--no-defaults]
+//                            [--previous CSV]
 // Writes PREFIX.md and PREFIX.csv (default ./SurfaceNormals), and the defaults
 // section's PREFIXDefaults.md and PREFIXDefaults.csv; --quick runs the 10k
 // and 100k meshes only, --mesh only the meshes named (specs as in
@@ -17,7 +18,10 @@
 // defaults section, --no-defaults skips it; --meshes is the folder of CGAL's
 // OFF files (default: the build tree's, where Scripts/benchmark.sh extracts
 // them), --defaults-mesh runs only the defaults meshes named (e.g. armadillo,
-// "sphere 1416x1416" or sphere1416).
+// "sphere 1416x1416" or sphere1416). --previous names a PREFIXDefaults.csv
+// written by another build in the same session (e.g. the one before a
+// change): its first executions' ratios to its VTK 9.1 rows go beside this
+// build's.
 // Scripts/benchmark.sh runs it and plots.
 #include "BenchHarness.h"
 #include "BenchMeshes.h"
@@ -25,6 +29,8 @@
 
 #include "li/MeshTopology.h"
 #include "li/PointNormals.h"
+#include "li/SharpEdges.h"
+#include "li/SurfaceNormals.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -782,7 +788,8 @@ struct DefaultsRow
   std::string mesh, source;                            ///< name; where it comes from
   std::size_t polygons = 0, triangles = 0, points = 0; ///< triangles: sum of (size - 2)
   std::size_t boundaryEdges = 0, manifoldEdges = 0, nonManifoldEdges = 0;
-  /// defaults, kernel, moved, topology, vtk92, vtk91
+  /// defaults, kernel, moved (split reused), moved-split (a class changed),
+  /// topology, split, moved-bound, vtk92, vtk91
   std::string key, method, build;
   unsigned threads = 1;
   bench::Timing time;
@@ -840,6 +847,70 @@ double TopologyBoundMs(const bench::Mesh& mesh, int runs)
     runs);
   volatile std::size_t keep = sink; // the constructions are observable
   (void)keep;
+  return t.medianMs;
+}
+
+/**
+ * The split on its own: the class of every edge (li::ClassifyEdges) and the
+ * regions and rewrite (li::SplitByClasses) on a built topology and given face
+ * normals, 1 thread: what a first execution, or a re-execution whose edges
+ * changed class, spends on splitting. Median ms of `runs` after a warm-up.
+ */
+double SplitBoundMs(const bench::Mesh& mesh, int runs)
+{
+  const li::PolygonCells cells{ li::Span<const std::int64_t>(mesh.offsets),
+    li::Span<const std::int64_t>(mesh.connectivity) };
+  const li::PolygonTopology topology(mesh.points.size(), cells, 1);
+  std::vector<glm::vec3> faces(mesh.Cells());
+  li::FaceNormals<float, float>(mesh.points, cells, faces, 1);
+  li::EdgeClasses classes;
+  std::size_t sink = 0;
+  const bench::Timing t = bench::TimeReexecutions([] {},
+    [&]
+    {
+      li::ClassifyEdges<float>(topology, faces, 30.0, 1, classes, true);
+      sink += li::SplitByClasses(topology, mesh.connectivity, classes, 1).addedPoints;
+    },
+    runs);
+  volatile std::size_t keep = sink;
+  (void)keep;
+  return t.medianMs;
+}
+
+/**
+ * The moved-points bound: what a re-execution with moved points and no class
+ * change cannot skip, in the core without VTK, 1 thread: the polygon
+ * normals, every edge's class (compared with the kept ones), the split
+ * points' coordinates and the point normals of the split mesh
+ * (li::SurfaceNormalsStages on a kept topology). Median ms of `runs`.
+ */
+double MovedBoundMs(const bench::Mesh& mesh, int runs)
+{
+  const li::PolygonCells cells{ li::Span<const std::int64_t>(mesh.offsets),
+    li::Span<const std::int64_t>(mesh.connectivity) };
+  li::SurfaceNormalsSettings settings;
+  settings.threads = 1;
+  li::SurfaceNormalsTopology topology;
+  topology.Reset(mesh.points.size(), cells);
+  std::vector<glm::vec3> points;
+  std::vector<glm::vec3> normals;
+  const bench::Timing t = bench::TimeReexecutions([] {},
+    [&]
+    {
+      li::SurfaceNormalsStages<float, float> stages(settings, topology, mesh.points);
+      stages.Split();
+      const std::size_t n = stages.NumberOfOutputPoints();
+      points.resize(n);
+      normals.resize(n);
+      if (n != mesh.points.size())
+      {
+        stages.SplitPoints(points);
+      }
+      stages.PointNormals(n != mesh.points.size() ? li::Span<const glm::vec3>(points)
+                                                  : li::Span<const glm::vec3>(mesh.points),
+        normals);
+    },
+    runs);
   return t.medianMs;
 }
 
@@ -912,7 +983,57 @@ class DefaultsRunner
 public:
   std::string vtk91; ///< path of BenchSurfaceNormalsVTK91, empty if not built
   std::vector<DefaultsRow> rows;
+  /// Per mesh, the rows "defaults" and "vtk91" (1 thread) of the run --previous names.
+  struct Previous
+  {
+    double defaultsMs = 0.0, vtk91Ms = 0.0;
+    int defaultsRuns = 0, vtk91Runs = 0;
+  };
+  std::map<std::string, Previous> previous;
+  std::string previousSource;
   WarningCounter warnings;
+
+  /// Reads a defaults CSV of another build's run (this file's WriteCsv).
+  void LoadPrevious(const std::string& path)
+  {
+    std::ifstream in(path);
+    if (!in)
+    {
+      throw std::runtime_error("--previous: cannot read " + path);
+    }
+    this->previousSource = path;
+    std::string line;
+    std::getline(in, line); // the header
+    while (std::getline(in, line))
+    {
+      // Fields; quoted ones may hold commas.
+      std::vector<std::string> f(1);
+      bool quoted = false;
+      for (const char c : line)
+      {
+        if (c == '"')
+        {
+          quoted = !quoted;
+        }
+        else if (c == ',' && !quoted)
+        {
+          f.emplace_back();
+        }
+        else
+        {
+          f.back() += c;
+        }
+      }
+      // mesh, ..., key (8), method, build, threads (11), runs (12), median_ms (13)
+      if (f.size() < 14 || f[11] != "1" || f[13].empty() || (f[8] != "defaults" && f[8] != "vtk91"))
+      {
+        continue;
+      }
+      Previous& p = this->previous[f[0]];
+      (f[8] == "defaults" ? p.defaultsMs : p.vtk91Ms) = std::stod(f[13]);
+      (f[8] == "defaults" ? p.defaultsRuns : p.vtk91Runs) = std::stoi(f[12]);
+    }
+  }
 
   /// Samples per median: ours and the topology bound, the -O0 ParaView VTK
   /// filter, the VTK 9.1 peer (per backend).
@@ -1009,8 +1130,14 @@ public:
     fullExecutions("defaults", "vtkSurfaceNormals defaults", 2);
     fullExecutions("kernel", "vtkSurfaceNormals, Splitting and Consistency off", 1);
     // Ours, defaults, re-executed with moved points and untouched cells (a
-    // deforming mesh): points scaled by 1 + 1e-3 i before re-execution i,
-    // untimed; the same vtkCellArray object as above, not modified.
+    // deforming mesh in a time series), 1 thread; the points alternate
+    // between the mesh's and a deformed copy's, untimed, before each
+    // execution. Split reused: the copy is the mesh scaled by the first of
+    // 1 + k/1000 (k = 1, 2, ...) whose edges all keep their class (checked:
+    // every execution keeps the output's vtkCellArray). A class changed: the
+    // copy has one more vertex pulled out by a tenth of the mesh's size, so
+    // that edges around it change class (checked: every execution gets a new
+    // vtkCellArray).
     {
       std::vector<glm::vec3> moved = mesh.points;
       vtkSmartPointer<vtkPoints> points = bench::WrapPoints(moved);
@@ -1021,20 +1148,84 @@ public:
       this->warnings.Attach(f);
       f->SetInputData(deforming);
       f->SetNumberOfThreads(1);
-      int i = 0;
-      const auto t = bench::TimeReexecutions(
-        [&]
+      const auto show = [&](const std::vector<glm::vec3>& x)
+      {
+        moved = x;
+        points->Modified();
+        f->Update();
+        return f->GetOutput()->GetPolys();
+      };
+      std::vector<glm::vec3> scaled;
+      std::string scale = "none found";
+      for (int k = 1; k <= 20 && scale == "none found"; ++k)
+      {
+        scaled = mesh.points;
+        for (glm::vec3& p : scaled)
         {
-          const float s = 1.0f + 1e-3f * static_cast<float>(i++);
-          for (std::size_t k = 0; k < moved.size(); ++k)
+          p *= 1.0f + 0.001f * static_cast<float>(k);
+        }
+        vtkCellArray* first = show(mesh.points);
+        if (show(scaled) == first && show(mesh.points) == first)
+        {
+          scale = "1 + " + std::to_string(k) + "/1000";
+        }
+      }
+      glm::vec3 lo(mesh.points[0]), hi(mesh.points[0]);
+      for (const glm::vec3& p : mesh.points)
+      {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+      std::vector<glm::vec3> pulled = scaled;
+      pulled[0] += 0.1f * (hi - lo);
+      const auto alternate = [&](const std::string& key,
+                               const std::string& method,
+                               const std::vector<glm::vec3>& other,
+                               bool reuse)
+      {
+        int i = 0;
+        int wrong = 0;
+        vtkCellArray* last = show(mesh.points);
+        const auto t = bench::TimeReexecutions(
+          [&]
           {
-            moved[k] = mesh.points[k] * s;
-          }
-          points->Modified();
-        },
-        [&] { f->Update(); },
-        oursRuns);
-      add("moved", "vtkSurfaceNormals defaults, re-executed with moved points", kOurBuild, 1, t, f);
+            // The execution before this one (none before the warm-up's) kept
+            // the cells, or made new ones, as expected.
+            vtkCellArray* now = f->GetOutput()->GetPolys();
+            wrong += i > 0 && (now == last) != reuse ? 1 : 0;
+            last = now;
+            moved = (i++ % 2 == 0) ? other : mesh.points;
+            points->Modified();
+          },
+          [&] { f->Update(); },
+          oursRuns);
+        add(key, method, kOurBuild, 1, t, f);
+        if (wrong > 0)
+        {
+          this->rows.back().status = std::to_string(wrong) + " of " + std::to_string(oursRuns) +
+            " executions " + (reuse ? "redid" : "reused") + " the split";
+        }
+      };
+      alternate("moved",
+        "vtkSurfaceNormals defaults, moved points, split reused (scaled by " + scale + ")",
+        scaled,
+        true);
+      alternate("moved-split",
+        "vtkSurfaceNormals defaults, moved points, a class changed (one vertex pulled out)",
+        pulled,
+        false);
+    }
+    // The split on its own and the moved-points bound.
+    for (const auto& [key, method] :
+      { std::make_pair(std::string("split"), std::string("split alone (SplitBoundMs)")),
+        std::make_pair(
+          std::string("moved-bound"), std::string("moved-points bound (MovedBoundMs)")) })
+    {
+      bench::Timing t;
+      t.medianMs = key == "split" ? SplitBoundMs(mesh, oursRuns) : MovedBoundMs(mesh, oursRuns);
+      t.minMs = -1;
+      t.runs = oursRuns;
+      add(key, method, kOurBuild, 1, t, nullptr);
     }
     // The topology bound.
     {
@@ -1054,6 +1245,25 @@ public:
     }
     // Debian's optimized VTK 9.1, in its own process, on the same arrays.
     this->RunVtk91(base, mesh);
+    // The previous build's run (--previous), as rows of their own.
+    const auto before = this->previous.find(name);
+    if (before != this->previous.end() && before->second.defaultsMs > 0 &&
+      before->second.vtk91Ms > 0)
+    {
+      for (const bool ours : { true, false })
+      {
+        DefaultsRow row = base;
+        row.key = ours ? "previous-defaults" : "previous-vtk91";
+        row.method = std::string(ours ? "vtkSurfaceNormals defaults"
+                                      : "vtkPolyDataNormals defaults, Sequential") +
+          ", the previous build's run";
+        row.build = this->previousSource;
+        row.time.medianMs = ours ? before->second.defaultsMs : before->second.vtk91Ms;
+        row.time.minMs = -1;
+        row.time.runs = ours ? before->second.defaultsRuns : before->second.vtk91Runs;
+        this->rows.push_back(row);
+      }
+    }
 
     // Every peer's output point count against ours (1 thread).
     const DefaultsRow* ours = nullptr;
@@ -1232,12 +1442,22 @@ public:
        << "- **Ours**: `vtkSurfaceNormals` with its defaults (Max weighting, Splitting at 30 "
           "degrees, Consistency on), on `SetNumberOfThreads(1)` and `(2)`; before every "
           "re-execution the input's cell array and the filter are marked modified (`Modified()`), "
-          "so a topology cached on the cells is rebuilt each time: a full execution. **Kernel**: "
-          "the same with Splitting and Consistency off. **Moved points**: defaults, 1 thread, "
-          "re-executed after the points are scaled by 1 + 1e-3 i (untimed) with the cells "
-          "untouched, as a deforming mesh in a time series. **Topology bound**: only building the "
-          "mesh's edge structure (`TopologyBoundMs` in this file; today the construction of "
-          "`li::PolygonTopology`), 1 thread. Ours is "
+          "so a topology kept on the cells is rebuilt each time: a first execution. **Kernel**: "
+          "the same with Splitting and Consistency off. **Moved points**: defaults, 1 thread, the "
+          "cells untouched (a deforming mesh in a time series), the points alternating (untimed) "
+          "between the mesh's and a copy's before every re-execution: with the split reused, the "
+          "copy is the mesh scaled by the first factor 1 + k/1000 that keeps every edge's class "
+          "(the factor is in the method column; every execution is checked to keep the output's "
+          "`vtkCellArray`); with a class changed, the copy also has one vertex pulled out by a "
+          "tenth of the mesh's size (every execution checked to make new cells). **Topology "
+          "bound**: only building the mesh's edge structure (`TopologyBoundMs` in this file: "
+          "the construction of `li::PolygonTopology`), 1 thread. **Split alone**: the class of "
+          "every edge and the split on a built topology and given polygon normals "
+          "(`SplitBoundMs`: `li::ClassifyEdges`, `li::SplitByClasses`). **Moved-points bound**: "
+          "what a re-execution with moved points and no class change cannot skip, in the core "
+          "without VTK (`MovedBoundMs`: the polygon normals, every edge's class, the split points' "
+          "coordinates and the point normals, `li::SurfaceNormalsStages` on a kept topology). "
+          "Ours is "
        << kOurBuild << ".\n"
        << "- **Peers**: `vtkPolyDataNormals` with its defaults (Splitting, FeatureAngle 30, "
           "Consistency; Uniform weighting) in two builds: **"
@@ -1254,6 +1474,10 @@ public:
           "below 400k triangles, 5 to 2M, 3 above; vtkPolyDataNormals 5, 3 above 2M triangles "
           "(each backend of the VTK 9.1 peer alike). The runs of each row are in the last "
           "table. Output is allocated by every filter, as in a pipeline.\n"
+       << (this->previousSource.empty()
+              ? std::string("- **The previous build**: not given (`--previous`).\n")
+              : "- **The previous build**: the ratios of `" + this->previousSource +
+                "`, another build's run of this section in the same session.\n")
        << "- **Output points**: ours (which duplicates points along sharp, boundary and "
           "non-manifold edges with `vtkPolyDataNormals`' numbering) must equal both peers'; a "
           "mismatch is printed in capitals in the note column.\n"
@@ -1269,33 +1493,52 @@ public:
 
     md << "## Times (ms)\n\n"
        << "| mesh | polygons | triangles | points | edges boundary / non-manifold | defaults 1 thr "
-          "| defaults "
-          "2 thr | kernel 1 thr | moved points 1 thr | topology bound | vtkPolyDataNormals, "
+          "| defaults 2 thr | kernel 1 thr | moved points, split reused | moved points, a class "
+          "changed | topology bound | split alone | moved-points bound | vtkPolyDataNormals, "
           "ParaView's VTK 9.2 (-O0) | vtkPolyDataNormals, VTK 9.1 optimized, Sequential | "
           "vtkPolyDataNormals, VTK 9.1 optimized, TBB 2 thr |\n"
        << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
           "---: "
-          "|\n";
+          "| ---: | ---: | ---: |\n";
     for (const auto& mesh : this->Meshes())
     {
       const DefaultsRow* any = &*std::find_if(
         this->rows.begin(), this->rows.end(), [&](const DefaultsRow& r) { return r.mesh == mesh; });
       md << "| " << mesh << " | " << any->polygons << " | " << any->triangles << " | "
-         << any->points << " | " << any->boundaryEdges << " / " << any->nonManifoldEdges << " | "
-         << ms(this->Find(mesh, "defaults", 1)) << " | " << ms(this->Find(mesh, "defaults", 2))
-         << " | " << ms(this->Find(mesh, "kernel", 1)) << " | " << ms(this->Find(mesh, "moved", 1))
-         << " | " << ms(this->Find(mesh, "topology", 1)) << " | "
-         << ms(this->Find(mesh, "vtk92", 1)) << " | " << ms(this->Find(mesh, "vtk91", 1)) << " | "
-         << ms(this->Find(mesh, "vtk91", 2)) << " |\n";
+         << any->points << " | " << any->boundaryEdges << " / " << any->nonManifoldEdges;
+      const std::pair<const char*, unsigned> columns[] = { { "defaults", 1 },
+        { "defaults", 2 },
+        { "kernel", 1 },
+        { "moved", 1 },
+        { "moved-split", 1 },
+        { "topology", 1 },
+        { "split", 1 },
+        { "moved-bound", 1 },
+        { "vtk92", 1 },
+        { "vtk91", 1 },
+        { "vtk91", 2 } };
+      for (const auto& [key, threads] : columns)
+      {
+        md << " | " << ms(this->Find(mesh, key, threads));
+      }
+      md << " |\n";
     }
     md << "\n## Ratios and output points\n\n"
-       << "Issue #13's targets, on meshes of at least 50k triangles: VTK 9.1 Sequential / "
-          "defaults 1 thr >= 8; defaults / kernel <= 6; moved points / kernel <= 4; defaults 1 "
-          "thr / 2 thr >= 1.6 on the 4M-triangle sphere.\n\n"
-       << "| mesh | triangles | VTK 9.1 Sequential / defaults 1 thr | defaults / kernel | moved "
-          "points / kernel | defaults 1 thr / 2 thr | topology bound / kernel | VTK 9.2 -O0 / "
-          "defaults 1 thr | output points: ours / VTK 9.2 / VTK 9.1 | note |\n"
-       << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+       << "Issue #23's targets, on meshes of at least 50k triangles: moved points with no class "
+          "change / kernel <= 3; a first execution (defaults 1 thr) no slower than the previous "
+          "build's against the same run's VTK 9.1 (VTK 9.1 / defaults, this build and the "
+          "previous one, when `--previous` names its run); the 2M-triangle sphere (1000x1000) "
+          "VTK 9.1 / defaults >= 10. Where one is not met, its bound is beside it: the "
+          "moved-points bound / kernel (what a moved re-execution cannot skip), and for a first "
+          "execution VTK 9.1 / (topology bound + moved-points bound): the most a first execution "
+          "could be faster than VTK 9.1 if splitting (split alone) cost nothing.\n\n"
+       << "| mesh | triangles | VTK 9.1 Sequential / defaults 1 thr | the previous build's | "
+          "bound: VTK 9.1 / (topology + moved-points bound) | moved, split reused / kernel | "
+          "bound: moved-points bound / kernel | moved, a class changed / kernel | split alone / "
+          "kernel | topology bound / kernel | defaults / kernel | defaults 1 thr / 2 thr | VTK 9.2 "
+          "-O0 / defaults 1 thr | output points: ours / VTK 9.2 / VTK 9.1 | note |\n"
+       << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+          "---: | ---: | --- |\n";
     for (const auto& mesh : this->Meshes())
     {
       const DefaultsRow* d1 = this->Find(mesh, "defaults", 1);
@@ -1304,6 +1547,9 @@ public:
       const DefaultsRow* v92 = this->Find(mesh, "vtk92", 1);
       const DefaultsRow* v91 = this->Find(mesh, "vtk91", 1);
       const DefaultsRow* v91t = this->Find(mesh, "vtk91", 2);
+      const DefaultsRow* topology = this->Find(mesh, "topology", 1);
+      const DefaultsRow* split = this->Find(mesh, "split", 1);
+      const DefaultsRow* movedBound = this->Find(mesh, "moved-bound", 1);
       auto count = [](const DefaultsRow* r)
       { return r && r->outputPoints >= 0 ? std::to_string(r->outputPoints) : std::string("n/a"); };
       std::string note, mismatched;
@@ -1333,10 +1579,19 @@ public:
           std::to_string(d1 ? d1->noNormal : -1) + " points without a normal)" +
           (note.empty() ? "" : "; " + note);
       }
+      std::string floorRatio = "n/a";
+      if (v91 && topology && movedBound && v91->status == "ok")
+      {
+        floorRatio =
+          Runner::Num(v91->time.medianMs / (topology->time.medianMs + movedBound->time.medianMs));
+      }
       md << "| " << mesh << " | " << (d1 ? d1->triangles : 0) << " | " << ratio(v91, d1) << " | "
-         << ratio(d1, kernel) << " | " << ratio(this->Find(mesh, "moved", 1), kernel) << " | "
-         << ratio(d1, d2) << " | " << ratio(this->Find(mesh, "topology", 1), kernel) << " | "
-         << ratio(v92, d1) << " | " << count(d1) << " / " << count(v92) << " / " << count(v91)
+         << ratio(this->Find(mesh, "previous-vtk91", 1), this->Find(mesh, "previous-defaults", 1))
+         << " | " << floorRatio << " | " << ratio(this->Find(mesh, "moved", 1), kernel) << " | "
+         << ratio(movedBound, kernel) << " | " << ratio(this->Find(mesh, "moved-split", 1), kernel)
+         << " | " << ratio(split, kernel) << " | " << ratio(topology, kernel) << " | "
+         << ratio(d1, kernel) << " | " << ratio(d1, d2) << " | " << ratio(v92, d1) << " | "
+         << count(d1) << " / " << count(v92) << " / " << count(v91)
          << (v91t && v91 && v91t->outputPoints != v91->outputPoints ? " (TBB: " + count(v91t) + ")"
                                                                     : "")
          << " | " << note << " |\n";
@@ -1416,6 +1671,7 @@ int main(int argc, char* argv[])
   bool defaults = true, normals = true;
   std::string meshDir = LI_BENCH_MESHES;
   std::vector<std::string> defaultsOnly;
+  std::string previous;
   Runner runner;
   for (int i = 1; i < argc; ++i)
   {
@@ -1460,12 +1716,16 @@ int main(int argc, char* argv[])
     {
       defaultsOnly.push_back(argv[++i]);
     }
+    else if (a == "--previous" && i + 1 < argc)
+    {
+      previous = argv[++i];
+    }
     else
     {
       std::cerr << "usage: " << argv[0]
                 << " [--out PREFIX] [--bunny PATH] [--quick] [--mesh SPEC]... [--ours-only] "
                    "[--command TEXT] [--defaults-only] [--no-defaults] [--meshes DIR] "
-                   "[--defaults-mesh NAME]...\n";
+                   "[--defaults-mesh NAME]... [--previous CSV]\n";
       return 2;
     }
   }
@@ -1551,6 +1811,10 @@ int main(int argc, char* argv[])
     const double defaultsStart = bench::NowMs();
     const std::string defaultsLoad = LoadAverage();
     DefaultsRunner dr;
+    if (!previous.empty())
+    {
+      dr.LoadPrevious(previous);
+    }
 #ifdef LI_BENCH_VTK91
     dr.vtk91 = LI_BENCH_VTK91;
 #else

@@ -149,6 +149,62 @@ def defaults_target_rows():
     return out
 
 
+def deforming_target_rows():
+    """Issue #23's targets on every mesh of at least 50k triangles, each with the bound that stops it beside it:
+    a moved re-execution without class change <= 3x the kernel (bound: the moved-points bound / kernel), a first
+    execution no slower than the previous build's against the same run's VTK 9.1, and the 2M-triangle sphere
+    >= 10x faster than VTK 9.1 (bound: VTK 9.1 / (topology bound + moved-points bound))."""
+    rows = defaults_rows()
+    triangles = {r["mesh"]: int(r["triangles"]) for r in rows}
+    meshes = [m for m in DEFAULTS_LARGE_MESHES if triangles.get(m, 50000) >= 50000]
+    meshes += sorted(m for m, t in triangles.items() if t >= 50000 and m not in meshes)
+
+    def name(mesh):
+        return "%s (%s triangles)" % (mesh, "{:,}".format(triangles[mesh])) if mesh in triangles else mesh
+
+    def ms(mesh, key, threads=1):
+        return defaults_ms(rows, mesh, key, threads)
+
+    out = []
+    for mesh in meshes:
+        moved, kernel, bound = ms(mesh, "moved"), ms(mesh, "kernel"), ms(mesh, "moved-bound")
+        target = "re-execution with moved points, no edge changing class (the split reused) <= 3x the kernel"
+        if moved is None or kernel is None:
+            out.append("| #23 deforming | %s: %s | n/a | no (data missing) |" % (name(mesh), target))
+        else:
+            met = moved / kernel <= 3
+            beside = "" if met or bound is None else "; bound: the moved-points bound is %sx the kernel" % fmt(
+                bound / kernel)
+            out.append("| #23 deforming | %s: %s | moved points %s ms, kernel %s ms: %sx%s | %s |" % (
+                name(mesh), target, defaults_ms_text(moved), defaults_ms_text(kernel), fmt(moved / kernel), beside,
+                "yes" if met else "no"))
+        d1, v91 = ms(mesh, "defaults"), ms(mesh, "vtk91")
+        p1, p91 = ms(mesh, "previous-defaults"), ms(mesh, "previous-vtk91")
+        target = "a first execution no slower than the previous build's, against the same run's VTK 9.1"
+        if d1 is None or v91 is None or p1 is None or p91 is None:
+            out.append("| #23 deforming | %s: %s | %s | no (%s) |" % (
+                name(mesh), target, "n/a" if d1 is None or v91 is None else "VTK 9.1 / ours %sx" % fmt(v91 / d1),
+                "no previous build's run in SurfaceNormalsDefaults.csv" if p1 is None or p91 is None
+                else "data missing"))
+        else:
+            out.append("| #23 deforming | %s: %s | VTK 9.1 / ours %sx, the previous build's %sx | %s |" % (
+                name(mesh), target, fmt(v91 / d1), fmt(p91 / p1), "yes" if v91 / d1 >= p91 / p1 else "no"))
+    sphere = "sphere 1000x1000"
+    d1, v91 = ms(sphere, "defaults"), ms(sphere, "vtk91")
+    topology, bound = ms(sphere, "topology"), ms(sphere, "moved-bound")
+    target = "the whole defaults >= 10x faster than VTK 9.1's vtkPolyDataNormals defaults (1 thread, Sequential)"
+    if d1 is None or v91 is None:
+        out.append("| #23 deforming | %s: %s | n/a | no (data missing) |" % (name(sphere), target))
+    else:
+        met = v91 / d1 >= 10
+        beside = "" if met or topology is None or bound is None else (
+            "; bound: VTK 9.1 / (topology bound + moved-points bound) = %sx" % fmt(v91 / (topology + bound)))
+        out.append("| #23 deforming | %s: %s | VTK 9.1 %s ms, ours %s ms: %sx%s | %s |" % (
+            name(sphere), target, defaults_ms_text(v91), defaults_ms_text(d1), fmt(v91 / d1), beside,
+            "yes" if met else "no"))
+    return out
+
+
 def defaults_builds_line():
     """Which build each peer of the defaults section is."""
     return ("- Builds of the Surface Normals defaults section (issue #13): ours is this project's Release build; "
@@ -199,6 +255,7 @@ for family in ("UV sphere", "icosphere", "jittered icosphere"):
         missing("#3 normals", "Max on the largest %s, 2 threads: <= 3x floor, >= 2x the plain loop" % family,
                 "no such row in SurfaceNormals.csv")
 lines += defaults_target_rows()
+lines += deforming_target_rows()
 
 reflection = {}
 if os.path.exists(path("ReflectionVectors.json")):
