@@ -276,6 +276,17 @@ SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
   const EdgeClasses& classes,
   unsigned threads)
 {
+  SharpEdgeSplit split;
+  SplitByClasses(topology, connectivity, classes, threads, split);
+  return split;
+}
+
+void SplitByClasses(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  const EdgeClasses& classes,
+  unsigned threads,
+  SharpEdgeSplit& split)
+{
   const std::size_t numberOfPoints = topology.NumberOfPoints();
   const std::size_t numberOfCells = topology.NumberOfCells();
   const PolygonCells& cells = topology.Cells();
@@ -363,14 +374,16 @@ SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
       }
     });
 
-  SharpEdgeSplit split;
+  split.addedPoints = 0;
   for (const std::size_t a : added)
   {
     split.addedPoints += a;
   }
   if (split.addedPoints == 0)
   {
-    return split;
+    split.connectivity.clear();
+    split.originalPoint.clear();
+    return;
   }
 
   // New ids: the duplicates of point p follow those of p - 1, one per region
@@ -433,7 +446,6 @@ SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
         }
       }
     });
-  return split;
 }
 
 template<typename N>

@@ -123,6 +123,14 @@ SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
   const EdgeClasses& classes,
   unsigned threads = 1);
 
+/// SplitByClasses into `split`, reusing its memory (a kept split's: no
+/// fresh memory to touch).
+void SplitByClasses(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  const EdgeClasses& classes,
+  unsigned threads,
+  SharpEdgeSplit& split);
+
 } // namespace li
 
 #endif

@@ -244,8 +244,8 @@ void SurfaceNormalsStages<P, N>::Split()
   }
   if (!this->R.splitReused)
   {
-    c.Split =
-      SplitByClasses(c.EdgeStructure, this->Oriented.connectivity, c.Classes, this->NumThreads);
+    SplitByClasses(
+      c.EdgeStructure, this->Oriented.connectivity, c.Classes, this->NumThreads, c.Split);
     c.SplitFlags.assign(flags.begin(), flags.end());
     c.SplitStamp = ++c.Stamps;
   }

@@ -364,7 +364,8 @@ struct SurfaceNormalsSeams
  * piece is computed with that ring as a ghost layer, and the output is the
  * piece's own polygons, its points and the split points of its polygons:
  * every output point's normal is the serial one. AutoOrientNormals is not
- * resolved across the processes (each piece alone). `layer` receives the
+ * resolved across the processes and not applied here (the VTK filter runs
+ * each piece alone then, and asks for ghost cells). `layer` receives the
  * exchange's figures (bytes, seam and unmatched points). The degenerate
  * polygons and points without a normal counted include the ghost layer's.
  */
