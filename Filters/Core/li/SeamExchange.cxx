@@ -396,10 +396,10 @@ SeamBoundary FindSeamBoundary(const SeamInput<P>& in)
   SeamBoundary b;
   const PolygonTopology& topology = *in.topology;
   const PolygonCells& cells = topology.Cells();
-  const std::size_t numPoints = topology.NumberOfPoints();
   b.single = std::is_same<P, float>::value;
   b.hasCells = cells.Size() > 0;
-  std::vector<std::uint8_t> boundary(numPoints, 0);
+  // The boundary edges and their points (sorted, only those with finite
+  // coordinates): memory of the boundary's size, not the piece's.
   for (std::size_t e = 0; e < topology.NumberOfEdges(); ++e)
   {
     if (topology.EdgeCellCount(e) != 1)
@@ -409,12 +409,20 @@ SeamBoundary FindSeamBoundary(const SeamInput<P>& in)
     const std::int64_t k = topology.EdgeCorners(e)[0];
     const std::int64_t a = cells.connectivity[static_cast<std::size_t>(k)];
     const std::int64_t c = cells.connectivity[static_cast<std::size_t>(topology.NextCorner(k))];
-    boundary[static_cast<std::size_t>(a)] = 1;
-    boundary[static_cast<std::size_t>(c)] = 1;
+    b.points.push_back(a);
+    b.points.push_back(c);
     b.edges.emplace_back(a, c);
     const double length = glm::length(PointOf(in, a) - PointOf(in, c));
     b.longestEdge = std::isfinite(length) ? std::max(b.longestEdge, length) : b.longestEdge;
   }
+  std::sort(b.points.begin(), b.points.end());
+  b.points.erase(std::unique(b.points.begin(), b.points.end()), b.points.end());
+  const auto infinite = [&](std::int64_t p)
+  {
+    const dvec3 x = PointOf(in, p);
+    return !std::isfinite(x.x + x.y + x.z);
+  };
+  b.points.erase(std::remove_if(b.points.begin(), b.points.end(), infinite), b.points.end());
   const auto grow = [](double* box, const dvec3& x)
   {
     for (int i = 0; i < 3; ++i)
@@ -428,18 +436,16 @@ SeamBoundary FindSeamBoundary(const SeamInput<P>& in)
       box[2 * i + 1] = std::max(box[2 * i + 1], x[i]);
     }
   };
+  for (const std::int64_t p : b.points)
+  {
+    grow(b.box, PointOf(in, p));
+  }
   for (std::size_t p = 0; p < in.points.size(); ++p)
   {
     const dvec3 x = PointOf(in, static_cast<std::int64_t>(p));
-    if (!std::isfinite(x.x + x.y + x.z))
+    if (std::isfinite(x.x + x.y + x.z))
     {
-      continue;
-    }
-    grow(b.bounds, x);
-    if (p < numPoints && boundary[p])
-    {
-      b.points.push_back(static_cast<std::int64_t>(p));
-      grow(b.box, x);
+      grow(b.bounds, x);
     }
   }
   return b;
@@ -740,16 +746,22 @@ SeamMatches MatchSeamPoints(Communicator& communicator,
   Channel channel(communicator, layer);
   const int me = communicator.Rank();
   const bool byIds = !in.pointIds.empty();
-  const std::size_t numPoints = in.topology->NumberOfPoints();
   const double t = partners.tolerance;
-  // Position of each point in the boundary list (-1: not a boundary point).
-  std::vector<std::int64_t> position(numPoints, -1);
-  for (std::size_t i = 0; i < boundary.points.size(); ++i)
+  // The boundary edges' two positions in the (ascending) boundary list (-1:
+  // a point left out, its coordinates not finite).
+  std::vector<std::int64_t> edgeAt;
+  for (const auto& e : boundary.edges)
   {
-    position[static_cast<std::size_t>(boundary.points[i])] = static_cast<std::int64_t>(i);
+    for (const std::int64_t p : { e.first, e.second })
+    {
+      const auto found = std::lower_bound(boundary.points.begin(), boundary.points.end(), p);
+      edgeAt.push_back(
+        found != boundary.points.end() && *found == p ? found - boundary.points.begin() : -1);
+    }
   }
-  std::vector<std::uint8_t> paired(numPoints, 0);
-  std::vector<std::uint8_t> onForeignBoundary(numPoints, 0);
+  // Per boundary position: paired with a partner; on a partner's boundary, unpaired with it.
+  std::vector<std::uint8_t> paired(boundary.points.size(), 0);
+  std::vector<std::uint8_t> onForeignBoundary(boundary.points.size(), 0);
   std::vector<double> shortest(boundary.points.size(), -1.0);
   SeamMatches matches;
   matches.shared.resize(partners.ranks.size());
@@ -767,10 +779,10 @@ SeamMatches MatchSeamPoints(Communicator& communicator,
       selected[i] = Inside(PointOf(in, boundary.points[i]), box, margin) ? 1 : 0;
     }
     const std::vector<std::uint8_t> inBox = selected;
-    for (const auto& e : boundary.edges)
+    for (std::size_t e = 0; e < boundary.edges.size(); ++e)
     {
-      const std::int64_t a = position[static_cast<std::size_t>(e.first)];
-      const std::int64_t b = position[static_cast<std::size_t>(e.second)];
+      const std::int64_t a = edgeAt[2 * e];
+      const std::int64_t b = edgeAt[2 * e + 1];
       if (a >= 0 && b >= 0 &&
         (inBox[static_cast<std::size_t>(a)] || inBox[static_cast<std::size_t>(b)]))
       {
@@ -779,12 +791,14 @@ SeamMatches MatchSeamPoints(Communicator& communicator,
       }
     }
     KeyList mine;
+    std::vector<std::size_t> at; // boundary position of each of mine
     std::vector<std::int32_t> indexOf(boundary.points.size(), -1);
     for (std::size_t i = 0; i < boundary.points.size(); ++i)
     {
       if (selected[i])
       {
         indexOf[i] = static_cast<std::int32_t>(mine.points.size());
+        at.push_back(i);
         mine.points.push_back(boundary.points[i]);
         mine.coordinates.push_back(PointOf(in, boundary.points[i]));
         if (byIds)
@@ -793,10 +807,10 @@ SeamMatches MatchSeamPoints(Communicator& communicator,
         }
       }
     }
-    for (const auto& e : boundary.edges)
+    for (std::size_t e = 0; e < boundary.edges.size(); ++e)
     {
-      const std::int64_t a = position[static_cast<std::size_t>(e.first)];
-      const std::int64_t b = position[static_cast<std::size_t>(e.second)];
+      const std::int64_t a = edgeAt[2 * e];
+      const std::int64_t b = edgeAt[2 * e + 1];
       if (a >= 0 && b >= 0 && selected[static_cast<std::size_t>(a)] &&
         selected[static_cast<std::size_t>(b)])
       {
@@ -815,7 +829,7 @@ SeamMatches MatchSeamPoints(Communicator& communicator,
       if (pairOf[i] >= 0)
       {
         pairs.emplace_back(me < partner ? static_cast<std::int64_t>(i) : pairOf[i], mine.points[i]);
-        paired[static_cast<std::size_t>(mine.points[i])] = 1;
+        paired[at[i]] = 1;
       }
     }
     std::sort(pairs.begin(), pairs.end());
@@ -827,25 +841,25 @@ SeamMatches MatchSeamPoints(Communicator& communicator,
     const SegmentGrid segments(theirs.coordinates, theirs.edges);
     for (std::size_t i = 0; i < pairOf.size(); ++i)
     {
-      const auto at = static_cast<std::size_t>(position[static_cast<std::size_t>(mine.points[i])]);
-      if (pairOf[i] >= 0 || !inBox[at])
+      const std::size_t j = at[i];
+      if (pairOf[i] >= 0 || !inBox[j])
       {
         continue;
       }
-      if (shortest[at] < 0.0)
+      if (shortest[j] < 0.0)
       {
-        shortest[at] = ShortestEdge(in, mine.points[i]);
+        shortest[j] = ShortestEdge(in, mine.points[i]);
       }
-      if (segments.Near(mine.coordinates[i], 0.25 * shortest[at]))
+      if (segments.Near(mine.coordinates[i], 0.25 * shortest[j]))
       {
-        onForeignBoundary[static_cast<std::size_t>(mine.points[i])] = 1;
+        onForeignBoundary[j] = 1;
       }
     }
   }
-  for (std::size_t p = 0; p < numPoints; ++p)
+  for (std::size_t j = 0; j < boundary.points.size(); ++j)
   {
-    matches.seamPoints += paired[p];
-    matches.unmatchedPoints += onForeignBoundary[p];
+    matches.seamPoints += paired[j];
+    matches.unmatchedPoints += onForeignBoundary[j];
   }
   layer.seamPoints = matches.seamPoints;
   layer.unmatchedPoints = matches.unmatchedPoints;
@@ -862,11 +876,10 @@ void ExchangeSeamRings(Communicator& communicator,
   Channel channel(communicator, layer);
   const PolygonTopology& topology = *in.topology;
   const std::size_t numPoints = topology.NumberOfPoints();
-  const std::size_t numCells = topology.NumberOfCells();
   const bool orient = !in.reversed.empty();
   const bool byIds = !in.pointIds.empty();
   const bool single = std::is_same<P, float>::value;
-  layer.sentCells.assign(numCells, 0);
+  layer.sentCells.clear();
   std::unordered_map<std::int64_t, std::size_t> ghostOfId;
   PointGrid ghostGrid(partners.tolerance, layer.ghostPoints);
   for (std::size_t r = 0; r < partners.ranks.size(); ++r)
@@ -891,7 +904,7 @@ void ExchangeSeamRings(Communicator& communicator,
     std::vector<std::int64_t> ringPoints;
     for (const std::int64_t c : ring)
     {
-      layer.sentCells[static_cast<std::size_t>(c)] = 1;
+      layer.sentCells.push_back(c);
       for (const std::int64_t p : topology.CellPoints(static_cast<std::size_t>(c)))
       {
         ringPoints.push_back(p);
@@ -1032,9 +1045,9 @@ void ResolveSeamOrientation(Communicator& communicator,
     }
     // Nodes: the pieces of the polygons sent as ghosts.
     std::vector<std::uint8_t> isNode(in.components, 0);
-    for (std::size_t c = 0; c < numCells; ++c)
+    for (const std::int64_t c : layer.sentCells)
     {
-      isNode[static_cast<std::size_t>(in.component[c])] |= layer.sentCells[c];
+      isNode[static_cast<std::size_t>(in.component[static_cast<std::size_t>(c)])] = 1;
     }
     // Relations: edges between a polygon of this piece and a ghost polygon.
     std::map<std::pair<std::int64_t, std::int64_t>, int> ghostEdgeCells;

@@ -194,8 +194,8 @@ struct SeamLayer
   /// Per ghost polygon: the process it comes from and its piece there.
   std::vector<int> ghostOwner;
   std::vector<std::int64_t> ghostPiece;
-  /// Per polygon of this piece: 1 when it was sent to a partner as a ghost.
-  std::vector<std::uint8_t> sentCells;
+  /// The polygons of this piece sent to a partner as ghosts (each partner's ascending).
+  std::vector<std::int64_t> sentCells;
   /// Final orientation of the piece's polygons (1 = reverse), or empty.
   std::vector<std::uint8_t> reversed;
   std::int64_t bytesSent = 0;

@@ -25,6 +25,29 @@ const char* ToString(SurfaceNormalsStatus status) noexcept
   return "unknown";
 }
 
+/// The memory of a run with seams: the piece with its ghost layer (its
+/// topology, points, cells) and what the pipeline writes for it.
+struct SurfaceNormalsTopology::SeamScratch
+{
+  SurfaceNormalsTopology extended;
+  Buffer<std::uint64_t> points; ///< Vec3<P> of the extended piece
+  Buffer<std::int64_t> offsets;
+  Buffer<std::int64_t> connectivity;
+  Buffer<std::uint64_t> outPoints; ///< Vec3<P>, when the split adds points
+  Buffer<std::uint64_t> pointNormals;
+  Buffer<std::uint64_t> cellNormals;
+  Buffer<std::uint8_t> invalidPoints;
+  Buffer<std::uint8_t> invalidCells;
+  Buffer<std::int64_t> kept;
+  Buffer<std::int64_t> newId;
+};
+
+SurfaceNormalsTopology::SurfaceNormalsTopology() = default;
+SurfaceNormalsTopology::~SurfaceNormalsTopology() = default;
+SurfaceNormalsTopology::SurfaceNormalsTopology(SurfaceNormalsTopology&&) noexcept = default;
+SurfaceNormalsTopology& SurfaceNormalsTopology::operator=(
+  SurfaceNormalsTopology&&) noexcept = default;
+
 void SurfaceNormalsTopology::Reset(std::size_t numberOfPoints, const PolygonCells& cells)
 {
   this->CellArray = cells;
@@ -406,31 +429,17 @@ SurfaceNormalsResult SurfaceNormals(const SurfaceNormalsSettings& settings,
 
 namespace
 {
-/// An output into vectors whose progress goes to another output, rescaled.
-template<typename P, typename N>
-class ForwardedProgress : public SurfaceNormalsArrays<P, N>
+/// n values of type T in a kept buffer of words (its memory reused).
+template<typename T>
+Span<T> Words(Buffer<std::uint64_t>& words, std::size_t n)
 {
-public:
-  ForwardedProgress(SurfaceNormalsOutput<P, N>& to, double begin, double end)
-    : To(to)
-    , Begin(begin)
-    , End(end)
-  {
-  }
-  bool Progress(double fraction) override
-  {
-    return this->To.Progress(this->Begin + fraction * (this->End - this->Begin));
-  }
-
-private:
-  SurfaceNormalsOutput<P, N>& To;
-  double Begin;
-  double End;
-};
+  words.resize((n * sizeof(T) + 7) / 8);
+  return { reinterpret_cast<T*>(words.data()), n };
+}
 
 /// out[i] = in[index[i]].
 template<typename T>
-void Gather(Span<T> out, const std::vector<T>& in, const std::vector<std::int64_t>& index)
+void Gather(Span<T> out, Span<const T> in, Span<const std::int64_t> index)
 {
   for (std::size_t i = 0; i < out.size(); ++i)
   {
@@ -442,6 +451,61 @@ void Gather(Span<T> out, const std::vector<T>& in, const std::vector<std::int64_
 /// The distributed run's access to a piece's topology.
 struct SurfaceNormalsTopologyAccess
 {
+  using Scratch = SurfaceNormalsTopology::SeamScratch;
+
+  /// An output into the kept memory of a run with seams; its progress goes
+  /// to another output, rescaled.
+  template<typename P, typename N>
+  class KeptOutput : public SurfaceNormalsOutput<P, N>
+  {
+  public:
+    KeptOutput(Scratch& scratch, SurfaceNormalsOutput<P, N>& to, double begin, double end)
+      : S(scratch)
+      , To(to)
+      , Begin(begin)
+      , End(end)
+    {
+    }
+    Span<Vec3<P>> Points(std::size_t n) override
+    {
+      return this->points = Words<Vec3<P>>(this->S.outPoints, n);
+    }
+    Span<Vec3<N>> PointNormals(std::size_t n) override
+    {
+      return this->pointNormals = Words<Vec3<N>>(this->S.pointNormals, n);
+    }
+    Span<Vec3<N>> CellNormals(std::size_t n) override
+    {
+      return this->cellNormals = Words<Vec3<N>>(this->S.cellNormals, n);
+    }
+    Span<std::uint8_t> InvalidPoints(std::size_t n) override
+    {
+      this->S.invalidPoints.resize(n);
+      return this->invalidPoints = this->S.invalidPoints;
+    }
+    Span<std::uint8_t> InvalidCells(std::size_t n) override
+    {
+      this->S.invalidCells.resize(n);
+      return this->invalidCells = this->S.invalidCells;
+    }
+    bool Progress(double fraction) override
+    {
+      return this->To.Progress(this->Begin + fraction * (this->End - this->Begin));
+    }
+
+    Span<Vec3<P>> points;
+    Span<Vec3<N>> pointNormals;
+    Span<Vec3<N>> cellNormals;
+    Span<std::uint8_t> invalidPoints;
+    Span<std::uint8_t> invalidCells;
+
+  private:
+    Scratch& S;
+    SurfaceNormalsOutput<P, N>& To;
+    double Begin;
+    double End;
+  };
+
   /// The edge structure and Consistency's traversal with its pieces.
   static void Traverse(SurfaceNormalsTopology& t, bool nonManifoldTraversal, unsigned threads)
   {
@@ -511,41 +575,53 @@ struct SurfaceNormalsTopologyAccess
       return result;
     }
 
-    // --- The piece with its ghost layer, oriented
+    // --- The piece with its ghost layer, oriented, in the kept memory (the
+    // extended piece changes with every exchange, its memory stays)
+    if (!topology.Seam)
+    {
+      topology.Seam.reset(new Scratch);
+    }
+    Scratch& kept = *topology.Seam;
     const std::size_t numGhostPoints = layer.ghostPoints.size();
     const std::size_t numExtended = numOwn + numGhostPoints;
-    std::vector<Vec3<P>> extendedPoints(points.begin(), points.end());
-    for (const Vec3<double>& x : layer.ghostPoints)
+    const Span<Vec3<P>> extendedPoints = Words<Vec3<P>>(kept.points, numExtended);
+    std::copy(points.begin(), points.end(), extendedPoints.begin());
+    for (std::size_t g = 0; g < numGhostPoints; ++g)
     {
-      extendedPoints.emplace_back(x);
+      extendedPoints[numOwn + g] = Vec3<P>(layer.ghostPoints[g]);
     }
-    std::vector<std::int64_t> offsets(cells.offsets.begin(), cells.offsets.end());
-    if (offsets.empty())
+    const std::size_t ownCorners = cells.connectivity.size();
+    const std::size_t numGhostCells = layer.ghostOffsets.size() - 1;
+    kept.offsets.resize(numPolys + numGhostCells + 1);
+    kept.offsets[0] = 0;
+    std::copy(cells.offsets.begin(), cells.offsets.end(), kept.offsets.begin());
+    for (std::size_t g = 1; g <= numGhostCells; ++g)
     {
-      offsets.push_back(0);
+      kept.offsets[numPolys + g] = static_cast<std::int64_t>(ownCorners) + layer.ghostOffsets[g];
     }
-    std::vector<std::int64_t> connectivity = layer.reversed.empty()
-      ? std::vector<std::int64_t>(cells.connectivity.begin(), cells.connectivity.end())
-      : ReverseCells(cells, layer.reversed);
-    const auto ownCorners = static_cast<std::int64_t>(connectivity.size());
-    for (std::size_t g = 1; g < layer.ghostOffsets.size(); ++g)
+    kept.connectivity.resize(ownCorners + layer.ghostConnectivity.size());
+    if (layer.reversed.empty())
     {
-      offsets.push_back(ownCorners + layer.ghostOffsets[g]);
+      std::copy(cells.connectivity.begin(), cells.connectivity.end(), kept.connectivity.begin());
     }
-    connectivity.insert(
-      connectivity.end(), layer.ghostConnectivity.begin(), layer.ghostConnectivity.end());
+    else
+    {
+      ReverseCells(
+        cells, layer.reversed, Span<std::int64_t>(kept.connectivity.data(), ownCorners), threads);
+    }
+    std::copy(layer.ghostConnectivity.begin(),
+      layer.ghostConnectivity.end(),
+      kept.connectivity.begin() + static_cast<std::ptrdiff_t>(ownCorners));
 
-    // --- Its normals, the orientation fixed (the extended piece changes with
-    // every exchange: its topology is not kept)
+    // --- Its normals, the orientation fixed
     SurfaceNormalsSettings fixed = settings;
     fixed.consistency = false;
     fixed.autoOrientNormals = false;
     fixed.threads = threads;
-    SurfaceNormalsTopology extendedTopology;
-    extendedTopology.Reset(numExtended, { offsets, connectivity });
-    ForwardedProgress<P, N> extended(output, 0.2, 0.9);
-    const SurfaceNormalsResult full =
-      SurfaceNormals<P, N>(fixed, extendedTopology, extendedPoints, extended);
+    kept.extended.Reset(numExtended, { kept.offsets, kept.connectivity });
+    KeptOutput<P, N> extended(kept, output, 0.2, 0.9);
+    const SurfaceNormalsResult full = SurfaceNormals<P, N>(
+      fixed, kept.extended, Span<const Vec3<P>>(extendedPoints.data(), numExtended), extended);
     result.status = full.status;
     if (full.status != SurfaceNormalsStatus::Ok)
     {
@@ -555,12 +631,13 @@ struct SurfaceNormalsTopologyAccess
     // --- The piece's own cells, points and split points
     const std::size_t ownEnd =
       numPolys > 0 ? static_cast<std::size_t>(full.cells.offsets[numPolys]) : 0;
-    std::vector<std::int64_t> kept(numOwn);
+    Buffer<std::int64_t>& keptPoints = kept.kept; // output point -> extended point
+    keptPoints.resize(numOwn);
     for (std::size_t p = 0; p < numOwn; ++p)
     {
-      kept[p] = static_cast<std::int64_t>(p);
+      keptPoints[p] = static_cast<std::int64_t>(p);
     }
-    std::vector<std::int64_t> newId;
+    Buffer<std::int64_t>& newId = kept.newId;
     if (!full.originalPoint.empty())
     {
       newId.assign(full.originalPoint.size(), -1);
@@ -576,12 +653,12 @@ struct SurfaceNormalsTopologyAccess
       {
         if (newId[p] == 0)
         {
-          newId[p] = static_cast<std::int64_t>(kept.size());
-          kept.push_back(static_cast<std::int64_t>(p));
+          newId[p] = static_cast<std::int64_t>(keptPoints.size());
+          keptPoints.push_back(static_cast<std::int64_t>(p));
         }
       }
     }
-    const std::size_t numOut = kept.size();
+    const std::size_t numOut = keptPoints.size();
     result.numberOfPoints = numOut;
     result.splitPoints = numOut - numOwn;
     const std::size_t reversedCells = static_cast<std::size_t>(
@@ -602,22 +679,22 @@ struct SurfaceNormalsTopologyAccess
       {
         return outOfMemory();
       }
-      Gather(outPoints, extended.points, kept);
+      Gather<Vec3<P>>(outPoints, { extended.points.data(), extended.points.size() }, keptPoints);
       Buffer<std::int64_t>& original = topology.SeamOriginalPoint;
       original.resize(numOut);
       for (std::size_t i = 0; i < numOut; ++i)
       {
-        original[i] = full.originalPoint[static_cast<std::size_t>(kept[i])];
+        original[i] = full.originalPoint[static_cast<std::size_t>(keptPoints[i])];
       }
       result.originalPoint = original;
     }
-    // The normals and masks of the kept points (index `kept`) and of the
+    // The normals and masks of the kept points (index `keptPoints`) and of the
     // piece's polygons (the first numPolys of the extended piece).
     const auto put = [&](Span<Vec3<N>> normals,
                        Span<std::uint8_t> invalid,
-                       const std::vector<Vec3<N>>& extendedNormals,
-                       const std::vector<std::uint8_t>& extendedInvalid,
-                       const std::vector<std::int64_t>* index)
+                       Span<const Vec3<N>> extendedNormals,
+                       Span<const std::uint8_t> extendedInvalid,
+                       const Buffer<std::int64_t>* index)
     {
       const std::size_t n = index ? index->size() : numPolys;
       if (normals.size() != n || invalid.size() != (settings.reportInvalid ? n : 0))
@@ -638,17 +715,17 @@ struct SurfaceNormalsTopologyAccess
     if (settings.computePointNormals &&
       !put(output.PointNormals(numOut),
         settings.reportInvalid ? output.InvalidPoints(numOut) : Span<std::uint8_t>(),
-        extended.pointNormals,
-        extended.invalidPoints,
-        &kept))
+        { extended.pointNormals.data(), extended.pointNormals.size() },
+        { extended.invalidPoints.data(), extended.invalidPoints.size() },
+        &keptPoints))
     {
       return outOfMemory();
     }
     if (settings.computeCellNormals &&
       !put(output.CellNormals(numPolys),
         settings.reportInvalid ? output.InvalidCells(numPolys) : Span<std::uint8_t>(),
-        extended.cellNormals,
-        extended.invalidCells,
+        { extended.cellNormals.data(), extended.cellNormals.size() },
+        { extended.invalidCells.data(), extended.invalidCells.size() },
         nullptr))
     {
       return outOfMemory();

@@ -73,6 +73,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace li
@@ -121,6 +122,11 @@ const char* ToString(SurfaceNormalsStatus status) noexcept;
 class SurfaceNormalsTopology
 {
 public:
+  SurfaceNormalsTopology();
+  ~SurfaceNormalsTopology();
+  SurfaceNormalsTopology(SurfaceNormalsTopology&&) noexcept;
+  SurfaceNormalsTopology& operator=(SurfaceNormalsTopology&&) noexcept;
+
   /// Views the cells of a mesh of numberOfPoints points and forgets
   /// everything derived from the previous ones.
   void Reset(std::size_t numberOfPoints, const PolygonCells& cells);
@@ -162,9 +168,12 @@ private:
   Buffer<Vec3<double>> DoubleFaceNormals;
   std::vector<std::uint8_t> Flags;
   NormalsWorkspace Workspace;
-  // The output of a run with seams (li::SurfaceNormals with a communicator).
+  // The output of a run with seams (li::SurfaceNormals with a communicator),
+  // and the memory of the piece with its ghost layer, kept between runs.
   Buffer<std::int64_t> SeamConnectivity;
   Buffer<std::int64_t> SeamOriginalPoint;
+  struct SeamScratch;
+  std::unique_ptr<SeamScratch> Seam;
 };
 
 /**
