@@ -175,34 +175,47 @@ private:
   SeamLayer& L;
 };
 
-/// A uniform grid over points (cell size `cell`, hashed), for the nearest
-/// point within a radius no larger than the cell.
+/// The points of a list hashed by grid cell (of twice the radius, so that
+/// the points within the radius of a point lie in at most 2 x 2 x 2 cells),
+/// for the nearest point within that radius. Radius 0: exact coordinates
+/// (-0 equals +0), one cell per distinct point.
 class PointGrid
 {
 public:
-  PointGrid(double cell, const std::vector<dvec3>& points)
-    : Cell(cell > 0.0 ? cell : 0.0)
+  PointGrid(double radius, const std::vector<dvec3>& points)
+    : Radius(radius > 0.0 ? radius : 0.0)
+    , Cell(2.0 * this->Radius)
     , Points(points)
   {
+    this->Cells.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i)
     {
       this->Insert(i);
     }
   }
   /// Adds point i of the vector (which may have grown since).
-  void Insert(std::size_t i) { this->Cells[this->Key(this->Points[i], 0, 0, 0)].push_back(i); }
-  /// The nearest point within `radius` (<= the cell; ties: the lowest
-  /// index), or -1.
-  std::int64_t Nearest(const dvec3& x, double radius) const
+  void Insert(std::size_t i)
+  {
+    const dvec3& x = this->Points[i];
+    this->Cells[this->Key(x, this->CellOf(x[0]), this->CellOf(x[1]), this->CellOf(x[2]))].push_back(
+      i);
+  }
+  /// The nearest point within the radius (ties: the lowest index), or -1.
+  std::int64_t Nearest(const dvec3& x) const
   {
     std::int64_t best = -1;
-    double bestDistance = radius * radius;
-    const int reach = this->Cell > 0.0 ? 1 : 0;
-    for (int i = -reach; i <= reach; ++i)
+    double bestDistance = this->Radius * this->Radius;
+    std::int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
     {
-      for (int j = -reach; j <= reach; ++j)
+      lo[a] = this->CellOf(x[a] - this->Radius);
+      hi[a] = this->CellOf(x[a] + this->Radius);
+    }
+    for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+    {
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
       {
-        for (int k = -reach; k <= reach; ++k)
+        for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
         {
           const auto found = this->Cells.find(this->Key(x, i, j, k));
           if (found == this->Cells.end())
@@ -227,9 +240,10 @@ public:
   }
 
 private:
+  using Index = std::array<std::int64_t, 3>;
   struct KeyHash
   {
-    std::size_t operator()(const std::array<std::int64_t, 3>& k) const noexcept
+    std::size_t operator()(const Index& k) const noexcept
     {
       std::uint64_t h = 0x9E3779B97F4A7C15ull;
       for (const std::int64_t v : k)
@@ -240,31 +254,33 @@ private:
       return static_cast<std::size_t>(h ^ (h >> 31));
     }
   };
-  std::array<std::int64_t, 3> Key(const dvec3& x, int i, int j, int k) const
+  /// The cell of a coordinate (0 without cells: exact keys).
+  std::int64_t CellOf(double v) const
   {
-    // With no cell (exact matching) the key is the coordinates' bits (-0 = +0).
-    std::array<std::int64_t, 3> key{};
-    const int offset[3] = { i, j, k };
+    return this->Cell > 0.0
+      ? static_cast<std::int64_t>(std::max(-4e18, std::min(4e18, std::floor(v / this->Cell))))
+      : 0;
+  }
+  /// The key of cell (i, j, k), or of x's bits for exact matching.
+  Index Key(const dvec3& x, std::int64_t i, std::int64_t j, std::int64_t k) const
+  {
+    if (this->Cell > 0.0)
+    {
+      return { i, j, k };
+    }
+    Index key{};
     for (int a = 0; a < 3; ++a)
     {
-      if (this->Cell > 0.0)
-      {
-        const double c = std::floor(x[a] / this->Cell);
-        key[static_cast<std::size_t>(a)] =
-          static_cast<std::int64_t>(std::max(-4e18, std::min(4e18, c))) + offset[a];
-      }
-      else
-      {
-        const double v = x[a] + 0.0;
-        std::memcpy(&key[static_cast<std::size_t>(a)], &v, sizeof v);
-      }
+      const double v = x[a] + 0.0; // -0 becomes +0
+      std::memcpy(&key[static_cast<std::size_t>(a)], &v, sizeof v);
     }
     return key;
   }
 
+  double Radius;
   double Cell;
   const std::vector<dvec3>& Points;
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::size_t>, KeyHash> Cells;
+  std::unordered_map<Index, std::vector<std::size_t>, KeyHash> Cells;
 };
 
 /// Distance from x to the segment [a, b].
@@ -459,9 +475,10 @@ SeamPartners FindSeamPartners(Communicator& communicator,
   Channel channel(communicator, layer);
   const int processes = communicator.Size();
   const int me = communicator.Rank();
-  // Per process: [boundary points, box (6), has cells, longest boundary
-  // edge]; then the bounds of all points (min, -max, so one Min reduction)
-  // and whether any is float.
+  // Per process, in one reduction (each process fills its own slot, the
+  // others' are 0, so the sum is every slot exactly): [boundary points, box
+  // (6), has cells, longest boundary edge, bounds of all its points (6),
+  // float points].
   constexpr std::size_t kValues = SeamPartners::kBoxValues;
   std::vector<double> all(kValues * static_cast<std::size_t>(processes), 0.0);
   double* mine = all.data() + kValues * static_cast<std::size_t>(me);
@@ -469,30 +486,33 @@ SeamPartners FindSeamPartners(Communicator& communicator,
   std::copy(boundary.box, boundary.box + 6, mine + 1);
   mine[7] = boundary.hasCells ? 1.0 : 0.0;
   mine[8] = boundary.longestEdge;
+  std::copy(boundary.bounds, boundary.bounds + 6, mine + 9);
+  mine[15] = boundary.single ? 1.0 : 0.0;
   channel.AllReduce(all, Communicator::Operation::Sum);
-  const double inf = std::numeric_limits<double>::infinity();
-  const bool empty = boundary.bounds[0] > boundary.bounds[1];
-  std::vector<double> bounds{ empty ? inf : boundary.bounds[0],
-    empty ? inf : -boundary.bounds[1],
-    empty ? inf : boundary.bounds[2],
-    empty ? inf : -boundary.bounds[3],
-    empty ? inf : boundary.bounds[4],
-    empty ? inf : -boundary.bounds[5],
-    boundary.single ? -1.0 : 0.0 };
-  channel.AllReduce(bounds, Communicator::Operation::Min);
 
   SeamPartners partners;
-  if (std::isfinite(bounds[0]))
+  dvec3 lo(std::numeric_limits<double>::infinity());
+  dvec3 hi(-std::numeric_limits<double>::infinity());
+  bool single = false;
+  for (int r = 0; r < processes; ++r)
   {
-    const dvec3 lo(bounds[0], bounds[2], bounds[4]);
-    const dvec3 hi(-bounds[1], -bounds[3], -bounds[5]);
+    const double* slot = all.data() + kValues * static_cast<std::size_t>(r);
+    single = single || slot[15] != 0.0;
+    if (slot[9] <= slot[10]) // not empty
+    {
+      lo = glm::min(lo, dvec3(slot[9], slot[11], slot[13]));
+      hi = glm::max(hi, dvec3(slot[10], slot[12], slot[14]));
+    }
+  }
+  if (lo.x <= hi.x)
+  {
     const double largest = std::max({ std::abs(lo.x),
       std::abs(lo.y),
       std::abs(lo.z),
       std::abs(hi.x),
       std::abs(hi.y),
       std::abs(hi.z) });
-    const double ulp = bounds[6] < 0.0 ? std::ldexp(1.0, -23) : std::ldexp(1.0, -52);
+    const double ulp = single ? std::ldexp(1.0, -23) : std::ldexp(1.0, -52);
     partners.tolerance = relativeTolerance > 0.0
       ? std::max(relativeTolerance * glm::length(hi - lo), 8.0 * ulp * largest)
       : 0.0;
@@ -667,16 +687,38 @@ std::vector<std::int64_t> PairKeys(const KeyList& a, const KeyList& b, bool byId
     }
     return pairOf;
   }
-  const PointGrid gridA(tolerance, a.coordinates);
-  const PointGrid gridB(tolerance, b.coordinates);
+  // Points at distance 0 first (pieces cut from one mesh share their seam
+  // points exactly): their nearest is the lowest index with the same
+  // coordinates, one hash lookup each; only the others search the tolerance.
+  const auto mutual = [&](const PointGrid& gridA, const PointGrid& gridB, std::size_t i)
+  {
+    const std::int64_t j = gridB.Nearest(a.coordinates[i]);
+    return j >= 0 &&
+        gridA.Nearest(b.coordinates[static_cast<std::size_t>(j)]) == static_cast<std::int64_t>(i)
+      ? j
+      : std::int64_t(-1);
+  };
+  const PointGrid exactA(0.0, a.coordinates);
+  const PointGrid exactB(0.0, b.coordinates);
+  std::vector<std::size_t> inexact;
   for (std::size_t i = 0; i < a.coordinates.size(); ++i)
   {
-    const std::int64_t j = gridB.Nearest(a.coordinates[i], tolerance);
-    if (j >= 0 &&
-      gridA.Nearest(b.coordinates[static_cast<std::size_t>(j)], tolerance) ==
-        static_cast<std::int64_t>(i))
+    if (exactB.Nearest(a.coordinates[i]) < 0)
     {
-      pairOf[i] = j;
+      inexact.push_back(i);
+    }
+    else
+    {
+      pairOf[i] = mutual(exactA, exactB, i);
+    }
+  }
+  if (!inexact.empty() && tolerance > 0.0)
+  {
+    const PointGrid gridA(tolerance, a.coordinates);
+    const PointGrid gridB(tolerance, b.coordinates);
+    for (const std::size_t i : inexact)
+    {
+      pairOf[i] = mutual(gridA, gridB, i);
     }
   }
   return pairOf;
@@ -972,7 +1014,7 @@ void ExchangeSeamRings(Communicator& communicator,
       }
       else
       {
-        ghost = ghostGrid.Nearest(x, partners.tolerance);
+        ghost = ghostGrid.Nearest(x);
       }
       if (ghost < 0)
       {
@@ -1017,18 +1059,14 @@ void ResolveSeamOrientation(Communicator& communicator,
   const bool orient = !in.reversed.empty();
   const std::size_t numGhostCells = layer.ghostOwner.size();
   layer.processesWithCells = partners.processesWithCells;
-  // The totals for the warning.
-  std::vector<std::int64_t> unmatched{ static_cast<std::int64_t>(layer.unmatchedPoints),
-    layer.unmatchedPoints > 0 ? 1 : 0 };
-  channel.AllReduce(unmatched, Communicator::Operation::Sum);
-  layer.unmatchedTotal = unmatched[0];
-  layer.unmatchedProcesses = static_cast<int>(unmatched[1]);
 
   // Seed of each local piece: its polygon of lowest key, and whether the
   // local orientation reversed it.
   std::vector<std::int64_t> seedKey;
   std::vector<std::uint8_t> seedReversed;
-  std::vector<std::int64_t> mine{ 0, 0 }; // nodes, relations; then their records
+  // [nodes, relations, unmatched interface points; the nodes' and the
+  // relations' records]
+  std::vector<std::int64_t> mine{ 0, 0, static_cast<std::int64_t>(layer.unmatchedPoints) };
   if (orient)
   {
     seedKey.assign(in.components, std::numeric_limits<std::int64_t>::max());
@@ -1131,6 +1169,16 @@ void ResolveSeamOrientation(Communicator& communicator,
   std::vector<std::int64_t> all;
   std::vector<std::size_t> offsets;
   channel.AllGather(mine, all, offsets);
+  // The totals for the warning.
+  layer.unmatchedTotal = 0;
+  layer.unmatchedProcesses = 0;
+  for (int r = 0; r < processes; ++r)
+  {
+    const std::size_t at = offsets[static_cast<std::size_t>(r)];
+    const std::int64_t count = offsets[static_cast<std::size_t>(r) + 1] - at >= 3 ? all[at + 2] : 0;
+    layer.unmatchedTotal += count;
+    layer.unmatchedProcesses += count > 0 ? 1 : 0;
+  }
   if (!orient)
   {
     return;
@@ -1140,25 +1188,25 @@ void ResolveSeamOrientation(Communicator& communicator,
   for (int r = 0; r < processes; ++r)
   {
     const std::int64_t* w = all.data() + offsets[static_cast<std::size_t>(r)];
-    if (offsets[static_cast<std::size_t>(r) + 1] - offsets[static_cast<std::size_t>(r)] < 2)
+    if (offsets[static_cast<std::size_t>(r) + 1] - offsets[static_cast<std::size_t>(r)] < 3)
     {
       continue;
     }
     for (std::int64_t j = 0; j < w[0]; ++j)
     {
-      nodeOf.emplace(std::make_pair(r, w[2 + 3 * j]), nodeInfo.size());
-      nodeInfo.push_back({ r, w[3 + 3 * j], w[4 + 3 * j] });
+      nodeOf.emplace(std::make_pair(r, w[3 + 3 * j]), nodeInfo.size());
+      nodeInfo.push_back({ r, w[4 + 3 * j], w[5 + 3 * j] });
     }
   }
   ParityUnion unions(nodeInfo.size());
   for (int r = 0; r < processes; ++r)
   {
     const std::int64_t* w = all.data() + offsets[static_cast<std::size_t>(r)];
-    if (offsets[static_cast<std::size_t>(r) + 1] - offsets[static_cast<std::size_t>(r)] < 2)
+    if (offsets[static_cast<std::size_t>(r) + 1] - offsets[static_cast<std::size_t>(r)] < 3)
     {
       continue;
     }
-    const std::int64_t* rel = w + 2 + 3 * w[0];
+    const std::int64_t* rel = w + 3 + 3 * w[0];
     for (std::int64_t j = 0; j < w[1]; ++j, rel += 4)
     {
       const auto a = nodeOf.find({ r, rel[0] });

@@ -27,8 +27,8 @@
  * 1. FindSeamBoundary: the piece's boundary points, their box, the bounds
  *    of its points.
  * 2. FindSeamPartners (collective): every process's box and the bounds of
- *    all points (8 + 8 doubles a process, all-reduced): the tolerance, and
- *    the processes whose boxes overlap this one's.
+ *    its points (16 doubles a process, one all-reduction): the tolerance,
+ *    and the processes whose boxes overlap this one's.
  * 3. MatchSeamPoints: each pair of overlapping processes exchanges the keys
  *    of its boundary points inside the other's box (their coordinates: 12
  *    bytes for float points, 24 for double; with global ids 8 bytes more)
@@ -44,8 +44,8 @@
  *    piece, its size and its points in its local orientation); each
  *    process appends what it receives as ghost polygons, ghost points of
  *    several processes merged by key (within the tolerance).
- * 5. ResolveSeamOrientation (collective): the totals of unmatched
- *    interface points, and with orientation: each process
+ * 5. ResolveSeamOrientation (collective, one gathering): the totals of
+ *    unmatched interface points, and with orientation: each process
  *    lists, for every edge between one of its polygons and a ghost polygon,
  *    whether their local orientations agree (a relation between two
  *    (process, piece) nodes), and every process gathers the nodes and
@@ -163,9 +163,10 @@ struct SeamPartners
   std::vector<int> ranks;     ///< overlapping processes, ascending
   int processesWithCells = 0; ///< the same on every process
   /// Per process (kBoxValues each): its boundary points, their box (6),
-  /// whether it has polygons and its longest boundary edge.
+  /// whether it has polygons, its longest boundary edge, the bounds of all
+  /// its points (6) and whether they are float.
   std::vector<double> boxes;
-  static constexpr std::size_t kBoxValues = 9;
+  static constexpr std::size_t kBoxValues = 16;
   /// How far outside each other's box two processes look for boundary
   /// points (the same for both): the tolerance, and a quarter of the longer
   /// of their longest boundary edges (the reach of the unmatched test).
