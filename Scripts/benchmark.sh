@@ -54,8 +54,12 @@ fi
 meshes="$build/_deps/cgal-meshes" # unpacked by setup.sh
 
 out="$here/Testing/Benchmarks/SurfaceNormals"
+# LI_BENCH_PREVIOUS=CSV: another build's SurfaceNormalsDefaults.csv from this
+# session (its --defaults-only run), whose ratios the defaults section puts
+# beside this build's (issue #23: a first execution no slower than before).
 "$build/Testing/Benchmarks/BenchSurfaceNormals" --out "$out" \
-  --bunny "$here/Data/Meshes/bunny.vtk" --meshes "$meshes" --command "bash Scripts/benchmark.sh"
+  --bunny "$here/Data/Meshes/bunny.vtk" --meshes "$meshes" --command "bash Scripts/benchmark.sh" \
+  ${LI_BENCH_PREVIOUS:+--previous "$LI_BENCH_PREVIOUS"}
 # Debian's python3 (python3-matplotlib from setup.sh), not a python3 on PATH.
 /usr/bin/python3 "$here/Testing/Benchmarks/PlotSurfaceNormals.py" "$out.csv" "$out.png"
 echo "benchmark: $out.md, $out.csv, $out.png, ${out}Defaults.md, ${out}Defaults.csv"
