@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace li
 {
@@ -130,22 +131,23 @@ private:
 } // namespace
 
 template<typename N>
-SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
-  Span<const std::int64_t> connectivity,
+void ClassifyEdges(const PolygonTopology& topology,
   Span<const Vec3<N>> faceNormals,
   double featureAngle,
-  unsigned threads)
+  unsigned threads,
+  EdgeClasses& classes,
+  bool withSteps)
 {
   constexpr double degreesToRadians = 3.14159265358979323846 / 180.0;
   const double cosAngle = std::cos(featureAngle * degreesToRadians);
-  const std::size_t numberOfPoints = topology.NumberOfPoints();
   const std::size_t numberOfCells = topology.NumberOfCells();
   const PolygonCells& cells = topology.Cells();
   const unsigned nThreads = ResolveThreads(threads, cells.connectivity.size());
 
   // Degenerate cells, then the smooth half-edges (a twin, both cells with a
   // normal, dot > cos), in parallel.
-  Buffer<std::uint8_t> degenerate(numberOfCells);
+  classes.degenerate.resize(numberOfCells);
+  Buffer<std::uint8_t>& degenerate = classes.degenerate;
   ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
@@ -162,59 +164,154 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
       glm::dot(glm::dvec3(faceNormals[static_cast<std::size_t>(a)]),
         glm::dvec3(faceNormals[static_cast<std::size_t>(b)])) > cosAngle;
   };
-  // The step around a smooth fan, in cell order (the neighbours' data is
-  // near): from corner k through the half-edge arriving there to its twin,
-  // which leaves the point from the next cell when the two cells agree in
-  // orientation; -1 when that edge does not join the cells (or they do not
-  // agree: the union-find decides).
-  // Each edge is tested once, by the lower of its two half-edges, which
-  // writes both halves (every entry is written exactly once).
-  Buffer<TopologyIndex> step(cells.connectivity.size());
-  Buffer<std::uint8_t> joined(cells.connectivity.size()); // half-edge with a twin, smooth
+  // Every half-edge tests its own edge, against its twin's cell: the test is
+  // symmetric (the same products and sums either way), so both halves agree,
+  // and the loop writes in order without a branch on which half comes first.
+  // A manifold edge without twins (a cell has it twice) is tested against
+  // the edge's other cell. With steps, also the step around a smooth fan
+  // (see SplitByClasses), in the same pass.
+  classes.joined.resize(cells.connectivity.size());
+  if (withSteps)
+  {
+    classes.step.resize(cells.connectivity.size());
+  }
+  else
+  {
+    classes.step.clear();
+  }
+  EdgeClass* joined = classes.joined.data();
+  TopologyIndex* step = withSteps ? classes.step.data() : nullptr;
+  // A cell without a normal has (0, 0, 0): its dot product 0 is not above a
+  // non-negative cosine, so only a feature angle above 90 degrees reads the
+  // flags.
+  const bool positiveCosine = cosAngle >= 0.0;
+  const Vec3<N>* normals = faceNormals.data();
+  const std::uint8_t* flags = degenerate.data();
+  const bool triangles = topology.AllTriangles();
   ParallelRanges(numberOfCells,
     nThreads,
     [&](unsigned, std::size_t begin, std::size_t end)
     {
+      const double cosine = cosAngle;
+      // Half-edge h of cell c, whose normal is n.
+      const auto classify = [&](std::size_t c, const glm::dvec3& n, bool flat, std::int64_t h)
+      {
+        const std::int64_t twin = topology.Twin(h);
+        bool smooth = false;
+        if (twin >= 0)
+        {
+          const std::size_t other = triangles ? static_cast<std::size_t>(twin) / 3
+                                              : static_cast<std::size_t>(topology.CornerCell(twin));
+          smooth = (glm::dot(n, glm::dvec3(normals[other])) > cosine) &
+            (positiveCosine || (!flat && !flags[other]));
+        }
+        else
+        {
+          const std::int64_t edge = topology.CornerEdge(h);
+          smooth = edge >= 0 && topology.EdgeCellCount(static_cast<std::size_t>(edge)) == 2 &&
+            smoothPair(static_cast<std::int64_t>(c),
+              topology.OtherCell(static_cast<std::size_t>(edge), static_cast<std::int64_t>(c)));
+        }
+        joined[static_cast<std::size_t>(h)] = smooth ? EdgeClass::Joins : EdgeClass::Separates;
+        if (step)
+        {
+          step[static_cast<std::size_t>(topology.NextCorner(h))] =
+            smooth && twin >= 0 && topology.TwinAgrees(h) ? static_cast<TopologyIndex>(twin)
+                                                          : TopologyIndex(-1);
+        }
+      };
       for (std::size_t c = begin; c < end; ++c)
       {
+        const bool flat = flags[c] != 0;
+        const glm::dvec3 n(normals[c]);
+        if (triangles)
+        {
+          const auto h = static_cast<std::int64_t>(3 * c);
+          classify(c, n, flat, h);
+          classify(c, n, flat, h + 1);
+          classify(c, n, flat, h + 2);
+          continue;
+        }
         for (std::int64_t h = cells.offsets[c]; h < cells.offsets[c + 1]; ++h)
         {
-          const std::int64_t twin = topology.Twin(h);
-          if (twin >= 0 && twin < h)
-          {
-            continue; // written by the twin
-          }
-          const bool smooth =
-            twin >= 0 && smoothPair(static_cast<std::int64_t>(c), topology.CornerCell(twin));
-          const bool walk = smooth && topology.TwinAgrees(h);
-          joined[static_cast<std::size_t>(h)] = smooth;
-          step[static_cast<std::size_t>(topology.NextCorner(h))] =
-            walk ? static_cast<TopologyIndex>(twin) : TopologyIndex(-1);
-          if (twin >= 0)
-          {
-            joined[static_cast<std::size_t>(twin)] = smooth;
-            step[static_cast<std::size_t>(topology.NextCorner(twin))] =
-              walk ? static_cast<TopologyIndex>(h) : TopologyIndex(-1);
-          }
+          classify(c, n, flat, h);
         }
       }
     });
+}
+
+void FanSteps(const PolygonTopology& topology,
+  const EdgeClasses& classes,
+  Buffer<TopologyIndex>& step,
+  unsigned threads)
+{
+  const std::size_t corners = topology.Cells().connectivity.size();
+  const EdgeClass* joined = classes.joined.data();
+  step.resize(corners);
+  ParallelRanges(corners,
+    ResolveThreads(threads, corners),
+    [&](unsigned, std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const std::int64_t h = topology.PreviousCorner(static_cast<std::int64_t>(k));
+        const std::int64_t twin = topology.Twin(h);
+        step[k] = twin >= 0 && joined[static_cast<std::size_t>(h)] == EdgeClass::Joins &&
+            topology.TwinAgrees(h)
+          ? static_cast<TopologyIndex>(twin)
+          : TopologyIndex(-1);
+      }
+    });
+}
+
+bool SameClasses(const EdgeClasses& a, const EdgeClasses& b) noexcept
+{
+  return a.degenerate.size() == b.degenerate.size() && a.joined.size() == b.joined.size() &&
+    std::memcmp(a.degenerate.data(), b.degenerate.data(), a.degenerate.size()) == 0 &&
+    std::memcmp(a.joined.data(), b.joined.data(), a.joined.size() * sizeof(EdgeClass)) == 0;
+}
+
+SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  const EdgeClasses& classes,
+  unsigned threads)
+{
+  SharpEdgeSplit split;
+  SplitByClasses(topology, connectivity, classes, threads, split);
+  return split;
+}
+
+void SplitByClasses(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  const EdgeClasses& classes,
+  unsigned threads,
+  SharpEdgeSplit& split)
+{
+  const std::size_t numberOfPoints = topology.NumberOfPoints();
+  const std::size_t numberOfCells = topology.NumberOfCells();
+  const PolygonCells& cells = topology.Cells();
+  const unsigned nThreads = ResolveThreads(threads, cells.connectivity.size());
+  const std::uint8_t* degenerate = classes.degenerate.data();
+  const EdgeClass* joined = classes.joined.data();
+  // The fan steps (ClassifyEdges makes them when asked).
+  Buffer<TopologyIndex> ownSteps;
+  const TopologyIndex* step = classes.step.data();
+  if (classes.step.size() != cells.connectivity.size())
+  {
+    FanSteps(topology, classes, ownSteps, nThreads);
+    step = ownSteps.data();
+  }
   // The cell that the edge of half-edge h joins to `cell` (a smooth manifold
-  // edge), else -1; irregular manifold edges (a cell has the edge twice)
-  // have no twin and are tested here.
+  // edge), else -1.
   const auto joins = [&](std::int64_t h, std::int64_t cell) -> std::int64_t
   {
-    if (topology.Twin(h) >= 0)
-    {
-      return joined[static_cast<std::size_t>(h)] ? topology.CornerCell(topology.Twin(h)) : -1;
-    }
-    const std::int64_t edge = topology.CornerEdge(h);
-    if (edge < 0 || topology.EdgeCellCount(static_cast<std::size_t>(edge)) != 2)
+    if (joined[static_cast<std::size_t>(h)] != EdgeClass::Joins)
     {
       return -1;
     }
-    const std::int64_t other = topology.OtherCell(static_cast<std::size_t>(edge), cell);
-    return smoothPair(cell, other) ? other : -1;
+    const std::int64_t twin = topology.Twin(h);
+    return twin >= 0 ? topology.CornerCell(twin)
+                     : topology.OtherCell(static_cast<std::size_t>(topology.CornerEdge(h)), cell);
   };
 
   // Regions around each point, over point ranges; each range's entries are
@@ -260,7 +357,7 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
           }
         }
         const auto point = static_cast<std::int64_t>(p);
-        const int count = regions.Label(topology, point, degenerate.data(), joins);
+        const int count = regions.Label(topology, point, degenerate, joins);
         if (count <= 1)
         {
           continue;
@@ -277,14 +374,16 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
       }
     });
 
-  SharpEdgeSplit split;
+  split.addedPoints = 0;
   for (const std::size_t a : added)
   {
     split.addedPoints += a;
   }
   if (split.addedPoints == 0)
   {
-    return split;
+    split.connectivity.clear();
+    split.originalPoint.clear();
+    return;
   }
 
   // New ids: the duplicates of point p follow those of p - 1, one per region
@@ -347,18 +446,27 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
         }
       }
     });
-  return split;
 }
 
-template SharpEdgeSplit SplitSharpEdges<float>(const PolygonTopology&,
-  Span<const std::int64_t>,
-  Span<const Vec3<float>>,
-  double,
-  unsigned);
-template SharpEdgeSplit SplitSharpEdges<double>(const PolygonTopology&,
-  Span<const std::int64_t>,
-  Span<const Vec3<double>>,
-  double,
-  unsigned);
+template<typename N>
+SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
+  Span<const std::int64_t> connectivity,
+  Span<const Vec3<N>> faceNormals,
+  double featureAngle,
+  unsigned threads)
+{
+  EdgeClasses classes;
+  ClassifyEdges<N>(topology, faceNormals, featureAngle, threads, classes, true);
+  return SplitByClasses(topology, connectivity, classes, threads);
+}
+
+#define LI_INSTANTIATE_SPLIT(N)                                                                    \
+  template void ClassifyEdges<N>(                                                                  \
+    const PolygonTopology&, Span<const Vec3<N>>, double, unsigned, EdgeClasses&, bool);            \
+  template SharpEdgeSplit SplitSharpEdges<N>(                                                      \
+    const PolygonTopology&, Span<const std::int64_t>, Span<const Vec3<N>>, double, unsigned);
+LI_INSTANTIATE_SPLIT(float)
+LI_INSTANTIATE_SPLIT(double)
+#undef LI_INSTANTIATE_SPLIT
 
 } // namespace li
