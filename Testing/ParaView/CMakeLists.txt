@@ -85,11 +85,8 @@ endif()
 # Client-server: pvpython starts `mpiexec -np 2 pvserver` on a free port under
 # the fixture's display, connects, and compares the server's render with its
 # builtin one (TestPhongSurfaceClientServer.py). `file`: one file piece read on
-# rank 0. `source`: ParaView's Sphere source, one piece per rank: BLOCKED on the
-# Sphere pieces' seam normals (the Surface Normals issue). While the one failing
-# check is its 1/255 bound, on seam pixels only, the script prints "BLOCKED"
-# and exits 77, which CTest reports as Skipped; any other failure or a crash
-# fails it, and once the seams are fixed it passes.
+# rank 0. `source`: ParaView's Sphere source, one piece per rank (its seams'
+# points matched within Weighted Surface Normals' Seam Tolerance).
 find_program(LOCALILLUMINATION_PVSERVER NAMES pvserver)
 if(LOCALILLUMINATION_MPIEXEC AND LOCALILLUMINATION_PVSERVER)
   foreach(_li_mode IN ITEMS file source)
@@ -104,7 +101,6 @@ if(LOCALILLUMINATION_MPIEXEC AND LOCALILLUMINATION_PVSERVER)
       PROCESSORS 2
       TIMEOUT 300)
   endforeach()
-  set_tests_properties(ParaView.PhongSurfaceClientServer.source PROPERTIES SKIP_RETURN_CODE 77)
 else()
   li_tests_left_out("mpiexec or pvserver not found: ParaView.PhongSurfaceClientServer skipped")
 endif()

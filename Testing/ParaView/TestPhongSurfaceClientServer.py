@@ -14,12 +14,11 @@
 #           hands to rank 0 alone: the server draws the builtin's mesh and
 #           normals; what is compared is the client-server rendering path.
 #   source  ParaView's Sphere source itself: under MPI it makes one piece per
-#           rank, and the normals at the pieces' seams are the Surface
-#           Normals issue (the pieces' copies of the theta = 0 meridian
-#           differ in their last bits, sin 2 pi != 0). The bound is the one
-#           that must hold once that is fixed: 1/255.
-#           BLOCKED on that fix: exit code 77 (CTest: Skipped) while it is the
-#           only failure, see the end of this script.
+#           rank, whose copies of the theta = 0 meridian differ in their last
+#           bits (sin 2 pi != 0); Weighted Surface Normals matches their seam
+#           points within its Seam Tolerance, so the normals, and the image,
+#           are the builtin ones (with exact matching: 3/255 on 77 pixels of
+#           that seam).
 import os
 import signal
 import socket
@@ -182,16 +181,6 @@ off_seam = int(numpy.count_nonzero(differ & ~seam))
 print("source: %d of the %d pixels over 1/255 lie within half a facet of the theta = 0 seam, %d elsewhere"
       % (count - off_seam, count, off_seam))
 check(off_seam == 0, "source: %d pixels off the pieces' seam differ from the builtin image" % off_seam)
-bound_holds = check(d <= MAX_DIFFERENCE + 1e-6, "source: the server's image differs from the builtin one by "
-                    "%.0f/255 on %d pixels" % (d, count))
-# Blocked, not passed: while the seam normals are not fixed, the bound fails
-# on the seam pixels alone, and the script exits with 77, which CTest reports
-# as "Skipped" (SKIP_RETURN_CODE, Testing/ParaView/CMakeLists.txt). Any other
-# failed check or a crash fails the test; once the seams are fixed the bound
-# holds and the test passes.
-if not bound_holds and len(li_testing.failures) == 1:
-    print("BLOCKED: the Sphere source's seam normals under MPI, %.0f/255 on %d seam pixels (the Surface Normals "
-          "fix; the bound stays 1/255): reported as skipped" % (d, count))
-    li_testing.flush()
-    os._exit(77)
+check(d <= MAX_DIFFERENCE + 1e-6, "source: the server's image differs from the builtin one by %.0f/255 on %d "
+      "pixels" % (d, count))
 finish()
