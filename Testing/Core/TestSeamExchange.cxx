@@ -286,8 +286,10 @@ double WorstDegrees(const std::vector<Piece>& pieces,
     for (const auto& entry : copies)
     {
       const auto& theirs = serial[static_cast<std::size_t>(entry.first)];
-      for (const auto& [from, to] :
-        { std::make_pair(&entry.second, &theirs), std::make_pair(&theirs, &entry.second) })
+      const std::pair<const std::vector<vec3>*, const std::vector<vec3>*> ways[] = {
+        { &entry.second, &theirs }, { &theirs, &entry.second }
+      };
+      for (const auto& [from, to] : ways)
       {
         for (const vec3& n : *from)
         {
