@@ -8,6 +8,10 @@
 #       renders through delegators (vtkOpenGLBatchedPolyDataMapper, VTK 9.3 and
 #       later, where vtkCompositePolyDataMapper2 is deprecated); before it
 #       vtkCompositePolyDataMapper2 and its vtkCompositeMapperHelper2
+#   LOCALILLUMINATION_VTK_STATIC_CELL_LINKS  vtkPolyData::BuildLinks() makes
+#       vtkStaticCellLinks, which list a point's cells in descending id order
+#       (VTK 9.3 and later; before it vtkCellLinks, ascending): the order in
+#       which vtkPolyDataNormals numbers the points it splits off
 #   LOCALILLUMINATION_WRAP_PYTHON_HEADERS_ARGS  vtk_module_wrap_python's
 #       HEADERS_DESTINATION (VTK 9.2 and later; VTK 9.1 has no such argument)
 include(CheckCXXSourceCompiles)
@@ -39,6 +43,13 @@ if(NOT LOCALILLUMINATION_VTK_COMPOSITE_DELEGATORS)
   set(LOCALILLUMINATION_VTK_COMPOSITE_DELEGATORS 0)
 endif()
 
+# A behaviour, not an API: no compile check can see it, so VTK's version decides.
+if(VTK_VERSION VERSION_GREATER_EQUAL 9.3)
+  set(LOCALILLUMINATION_VTK_STATIC_CELL_LINKS 1)
+else()
+  set(LOCALILLUMINATION_VTK_STATIC_CELL_LINKS 0)
+endif()
+
 if(VTK_VERSION VERSION_LESS 9.2)
   set(LOCALILLUMINATION_WRAP_PYTHON_HEADERS_ARGS)
 else()
@@ -46,4 +57,5 @@ else()
 endif()
 
 message(STATUS "LocalIllumination: VTK ${VTK_VERSION}: CheckAbort ${LOCALILLUMINATION_VTK_HAS_CHECK_ABORT}, "
-  "composite mapper delegators ${LOCALILLUMINATION_VTK_COMPOSITE_DELEGATORS}")
+  "composite mapper delegators ${LOCALILLUMINATION_VTK_COMPOSITE_DELEGATORS}, "
+  "static cell links ${LOCALILLUMINATION_VTK_STATIC_CELL_LINKS}")

@@ -18,4 +18,5 @@ vtk_module_add_module(LocalIllumination::Filters
 vtk_module_link(LocalIllumination::Filters PUBLIC LocalIllumination::Core)
 vtk_module_compile_options(LocalIllumination::Filters PRIVATE ${LOCALILLUMINATION_WARNING_FLAGS})
 vtk_module_definitions(LocalIllumination::Filters PRIVATE
-  LOCALILLUMINATION_VTK_HAS_CHECK_ABORT=$<BOOL:${LOCALILLUMINATION_VTK_HAS_CHECK_ABORT}>)
+  LOCALILLUMINATION_VTK_HAS_CHECK_ABORT=$<BOOL:${LOCALILLUMINATION_VTK_HAS_CHECK_ABORT}>
+  LOCALILLUMINATION_VTK_STATIC_CELL_LINKS=$<BOOL:${LOCALILLUMINATION_VTK_STATIC_CELL_LINKS}>)

@@ -11,6 +11,8 @@
 
 #include "vtkAlgorithm.h"
 
+#include "li/SharpEdges.h"
+
 namespace li
 {
 namespace vtk
@@ -27,6 +29,21 @@ inline bool CheckAbort(vtkAlgorithm* algorithm)
   return algorithm->CheckAbort();
 #else
   return algorithm->GetAbortExecute() != 0;
+#endif
+}
+
+/**
+ * The region order (li::RegionOrder) in which this VTK's vtkPolyDataNormals
+ * numbers the points it splits off: it walks a point's cells in the order of
+ * vtkPolyData's cell links, descending ids with the vtkStaticCellLinks of
+ * VTK 9.3 and later, ascending with the vtkCellLinks before.
+ */
+constexpr li::RegionOrder PolyDataNormalsRegionOrder() noexcept
+{
+#if LOCALILLUMINATION_VTK_STATIC_CELL_LINKS
+  return li::RegionOrder::HighestCellFirst;
+#else
+  return li::RegionOrder::LowestCellFirst;
 #endif
 }
 

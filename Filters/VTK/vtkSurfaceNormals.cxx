@@ -443,6 +443,7 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   settings.computeCellNormals = this->ComputeCellNormals;
   settings.splitting = this->Splitting;
   settings.featureAngle = this->FeatureAngle;
+  settings.regionOrder = li::vtk::PolyDataNormalsRegionOrder();
   settings.consistency = this->Consistency;
   settings.autoOrientNormals = this->AutoOrientNormals;
   settings.flipNormals = this->FlipNormals;

@@ -37,7 +37,10 @@
  *   normals are (0, 0, 0) (vtkPolyDataNormals writes an arbitrary (1, 0, 0)).
  * - With Splitting, points on sharp edges are duplicated; a duplicate gets a
  *   copy of its original point's data (all arrays, vtkGhostType included).
- *   Point numbering of the duplicates is vtkPolyDataNormals'.
+ *   Point numbering of the duplicates is that of the vtkPolyDataNormals of
+ *   the VTK this filter is built with: VTK 9.3 changed it (a point's region
+ *   with the highest cell id keeps the point, where earlier the lowest did;
+ *   the points, normals and cells are the same up to that numbering).
  * - Points stay as they are, except points of another type than float and
  *   double (or not stored as contiguous xyz), which become double points.
  *

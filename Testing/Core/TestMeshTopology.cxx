@@ -13,6 +13,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -458,6 +459,36 @@ TEST(MeshTopology, SplitSharpEdgesOfACube)
   {
     EXPECT_LE(split.originalPoint[p], split.originalPoint[p + 1]);
   }
+  // Which cell keeps each input point: the lowest of its three by default, the
+  // highest with HighestCellFirst (VTK 9.3's numbering); the duplicates are
+  // the same points either way.
+  const li::SharpEdgeSplit highest = li::SplitSharpEdges<double>(
+    topology, m.connectivity, normals, 30.0, 1, li::RegionOrder::HighestCellFirst);
+  ASSERT_EQ(highest.originalPoint.size(), 24u);
+  EXPECT_TRUE(highest.originalPoint == split.originalPoint);
+  for (std::int64_t p = 0; p < 8; ++p)
+  {
+    std::vector<std::size_t> cells; // the cells around p, ascending
+    std::size_t keptLowest = 99;
+    std::size_t keptHighest = 99;
+    for (std::size_t cell = 0; cell < m.Size(); ++cell)
+    {
+      for (auto k = static_cast<std::size_t>(m.offsets[cell]);
+           k < static_cast<std::size_t>(m.offsets[cell + 1]);
+           ++k)
+      {
+        if (m.connectivity[k] == p)
+        {
+          cells.push_back(cell);
+          keptLowest = split.connectivity[k] == p ? cell : keptLowest;
+          keptHighest = highest.connectivity[k] == p ? cell : keptHighest;
+        }
+      }
+    }
+    ASSERT_EQ(cells.size(), 3u) << "point " << p;
+    EXPECT_EQ(keptLowest, cells.front()) << "point " << p;
+    EXPECT_EQ(keptHighest, cells.back()) << "point " << p;
+  }
   // The cube's 90-degree edges are no features at 100 degrees.
   const li::SharpEdgeSplit none =
     li::SplitSharpEdges<double>(topology, m.connectivity, normals, 100.0);
@@ -723,22 +754,36 @@ TEST(MeshTopology, EdgeStructureMatchesTheReferenceOnStressMeshes)
       {
         const li::SharpEdgeSplit mineSplit =
           li::SplitSharpEdges<double>(topology, oriented, normals, angle, threads);
-        const li::reference::SharpEdgeSplit theirSplit =
-          li::reference::SplitSharpEdges<double>(reference, oriented, normals, angle);
-        const std::size_t added = theirSplit.originalPoint.size() - m.points.size();
-        ASSERT_EQ(mineSplit.addedPoints, added) << context << ", angle " << angle;
-        if (added > 0)
+        for (const li::RegionOrder order :
+          { li::RegionOrder::LowestCellFirst, li::RegionOrder::HighestCellFirst })
         {
-          EXPECT_EQ(Ids(mineSplit.connectivity.begin(), mineSplit.connectivity.end()),
-            theirSplit.connectivity)
-            << context;
-          EXPECT_EQ(Ids(mineSplit.originalPoint.begin(), mineSplit.originalPoint.end()),
-            theirSplit.originalPoint)
-            << context;
-        }
-        else
-        {
-          EXPECT_EQ(theirSplit.connectivity, oriented) << context;
+          const li::SharpEdgeSplit ordered =
+            li::SplitSharpEdges<double>(topology, oriented, normals, angle, threads, order);
+          const li::reference::SharpEdgeSplit theirSplit =
+            li::reference::SplitSharpEdges<double>(reference, oriented, normals, angle, 1, order);
+          const std::size_t added = theirSplit.originalPoint.size() - m.points.size();
+          const std::string where = context + ", angle " + std::to_string(angle) +
+            (order == li::RegionOrder::LowestCellFirst ? ", lowest cell first"
+                                                       : ", highest cell first");
+          ASSERT_EQ(ordered.addedPoints, added) << where;
+          EXPECT_EQ(ordered.addedPoints, mineSplit.addedPoints) << where;
+          if (added > 0)
+          {
+            EXPECT_EQ(Ids(ordered.connectivity.begin(), ordered.connectivity.end()),
+              theirSplit.connectivity)
+              << where;
+            EXPECT_EQ(Ids(ordered.originalPoint.begin(), ordered.originalPoint.end()),
+              theirSplit.originalPoint)
+              << where;
+          }
+          else
+          {
+            EXPECT_EQ(theirSplit.connectivity, oriented) << where;
+          }
+          if (order == li::RegionOrder::LowestCellFirst)
+          {
+            EXPECT_TRUE(ordered.connectivity == mineSplit.connectivity) << where << ": the default";
+          }
         }
         // The two passes apart, the fan steps made by the split itself: the same.
         li::EdgeClasses classes;

@@ -35,6 +35,7 @@
 #include "vtkTessellatedBoxSource.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVersion.h"
 
 #include "BenchMeshes.h"
 #include "BenchVtkMesh.h"
@@ -64,6 +65,16 @@
 
 namespace
 {
+/// The region order of this VTK's vtkPolyDataNormals (li::RegionOrder), which
+/// vtkSurfaceNormals follows: VTK 9.3's static cell links list a point's cells
+/// in descending order (SplittingFollowsThisVtksCellLinks checks the rule).
+li::RegionOrder VtkRegionOrder()
+{
+  return 100 * vtkVersion::GetVTKMajorVersion() + vtkVersion::GetVTKMinorVersion() >= 903
+    ? li::RegionOrder::HighestCellFirst
+    : li::RegionOrder::LowestCellFirst;
+}
+
 double DegreesBetween(const glm::dvec3& a, const glm::dvec3& b)
 {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / M_PI;
@@ -451,6 +462,34 @@ TEST(SurfaceNormals, SplittingMatchesVtkPolyDataNormalsOnCylinders)
           "cylinder " + std::to_string(resolution) + (triangulate ? " triangulated" : " polygons"));
       }
     }
+  }
+}
+
+TEST(SurfaceNormals, SplittingFollowsThisVtksCellLinks)
+{
+  // vtkPolyDataNormals meets a point's cells in the order of vtkPolyData's
+  // links, and so numbers its split points; VtkRegionOrder() must name it.
+  vtkNew<vtkCubeSource> cube;
+  vtkSmartPointer<vtkPolyData> mesh = Merged(cube, false);
+  mesh->BuildLinks();
+  vtkNew<vtkIdList> cells;
+  mesh->GetPointCells(0, cells);
+  ASSERT_EQ(cells->GetNumberOfIds(), 3);
+  const bool descending = cells->GetId(0) > cells->GetId(2);
+  EXPECT_EQ(descending, VtkRegionOrder() == li::RegionOrder::HighestCellFirst)
+    << "VTK " << vtkVersion::GetVTKVersion() << " lists point 0's cells " << cells->GetId(0) << ", "
+    << cells->GetId(1) << ", " << cells->GetId(2);
+  // The cell that keeps point 0 is the first of that list, in both filters.
+  vtkNew<vtkSurfaceNormals> f;
+  vtkSmartPointer<vtkPolyData> ours = RunFilter(f, mesh);
+  vtkNew<vtkPolyDataNormals> vtk;
+  vtk->SetInputData(mesh);
+  vtk->Update();
+  for (vtkPolyData* out : { ours.Get(), vtk->GetOutput() })
+  {
+    vtkNew<vtkIdList> points;
+    out->GetCellPoints(cells->GetId(0), points);
+    EXPECT_NE(points->IsId(0), -1) << (out == ours ? "ours" : "vtkPolyDataNormals");
   }
 }
 
@@ -1178,8 +1217,9 @@ TEST(SurfaceNormals, ReportsProgressAndHonoursAbort)
 
 TEST(SurfaceNormals, DocumentedDifferencesFromVtkPolyDataNormals)
 {
-  // Each block asserts what vtkPolyDataNormals (VTK 9.2) does and what we do
-  // instead; a failure on the VTK side means the documentation needs an update.
+  // Each block asserts what vtkPolyDataNormals (VTK 9.1 to 9.3) does and what
+  // we do instead; a failure on the VTK side means the documentation needs an
+  // update.
   vtkSmartPointer<vtkPolyData> sphere = Sphere(16, 9);
   {
     // 1. FlipNormals without Consistency: VTK negates the point normals only,
@@ -1265,7 +1305,12 @@ TEST(SurfaceNormals, DocumentedDifferencesFromVtkPolyDataNormals)
       return v;
     };
     EXPECT_EQ(vtk->GetOutput()->GetNumberOfCells(), 4);
-    EXPECT_EQ(values(vtk->GetOutput()), (std::vector<double>{ 0, 1, 1 }));
+    // VTK 9.3 copies the cell data tuple by tuple as ours does.
+    const bool fixedInVtk =
+      100 * vtkVersion::GetVTKMajorVersion() + vtkVersion::GetVTKMinorVersion() >= 903;
+    EXPECT_EQ(values(vtk->GetOutput()),
+      fixedInVtk ? (std::vector<double>{ 0, 1, 2, 2 }) : (std::vector<double>{ 0, 1, 1 }))
+      << "VTK " << vtkVersion::GetVTKVersion();
     EXPECT_EQ(Tuple(vtk->GetOutput()->GetCellData()->GetNormals(), 0), glm::dvec3(1, 0, 0));
     EXPECT_EQ(out->GetNumberOfCells(), 4);
     EXPECT_EQ(values(out), (std::vector<double>{ 0, 1, 2, 2 }));
@@ -1459,8 +1504,8 @@ DefaultsOutput ReferenceDefaults(const bench::Mesh& mesh)
   const li::PolygonCells orientedCells{ mesh.offsets, oriented };
   std::vector<li::Vec3<float>> faceNormals(cells.Size());
   li::FaceNormals<float, float>(points, orientedCells, faceNormals, 1);
-  const li::reference::SharpEdgeSplit split =
-    li::reference::SplitSharpEdges<float>(topology, oriented, faceNormals, 30.0, 1);
+  const li::reference::SharpEdgeSplit split = li::reference::SplitSharpEdges<float>(
+    topology, oriented, faceNormals, 30.0, 1, VtkRegionOrder());
   std::vector<li::Vec3<float>> outPoints(split.originalPoint.size());
   for (std::size_t i = 0; i < outPoints.size(); ++i)
   {
@@ -1747,6 +1792,7 @@ li::SurfaceNormalsSettings SettingsOf(vtkSurfaceNormals* f)
   s.computeCellNormals = f->GetComputeCellNormals();
   s.splitting = f->GetSplitting();
   s.featureAngle = f->GetFeatureAngle();
+  s.regionOrder = VtkRegionOrder();
   s.consistency = f->GetConsistency();
   s.autoOrientNormals = f->GetAutoOrientNormals();
   s.flipNormals = f->GetFlipNormals();

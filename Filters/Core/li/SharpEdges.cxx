@@ -34,7 +34,8 @@ public:
   int Label(const PolygonTopology& topology,
     std::int64_t point,
     const std::uint8_t* degenerate,
-    const Joins& joins)
+    const Joins& joins,
+    RegionOrder order)
   {
     const Span<const TopologyIndex> corners =
       topology.PointCorners(static_cast<std::size_t>(point));
@@ -80,12 +81,15 @@ public:
         this->Union(static_cast<int>(at), static_cast<int>(otherAt));
       }
     }
-    // Regions numbered in order of their lowest cell; degenerate cells -1.
+    // Regions numbered in order of their lowest cell (or highest, descending);
+    // degenerate cells -1.
     this->RootRegion.assign(count, -1);
     this->Region.resize(count);
     int regions = 0;
-    for (std::size_t i = 0; i < count; ++i)
+    const bool ascending = order == RegionOrder::LowestCellFirst;
+    for (std::size_t j = 0; j < count; ++j)
     {
+      const std::size_t i = ascending ? j : count - 1 - j;
       if (degenerate[this->Cells[i]])
       {
         this->Region[i] = -1;
@@ -274,10 +278,11 @@ bool SameClasses(const EdgeClasses& a, const EdgeClasses& b) noexcept
 SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   const EdgeClasses& classes,
-  unsigned threads)
+  unsigned threads,
+  RegionOrder order)
 {
   SharpEdgeSplit split;
-  SplitByClasses(topology, connectivity, classes, threads, split);
+  SplitByClasses(topology, connectivity, classes, threads, order, split);
   return split;
 }
 
@@ -285,6 +290,7 @@ void SplitByClasses(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   const EdgeClasses& classes,
   unsigned threads,
+  RegionOrder order,
   SharpEdgeSplit& split)
 {
   const std::size_t numberOfPoints = topology.NumberOfPoints();
@@ -357,7 +363,7 @@ void SplitByClasses(const PolygonTopology& topology,
           }
         }
         const auto point = static_cast<std::int64_t>(p);
-        const int count = regions.Label(topology, point, degenerate, joins);
+        const int count = regions.Label(topology, point, degenerate, joins, order);
         if (count <= 1)
         {
           continue;
@@ -453,18 +459,23 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   Span<const Vec3<N>> faceNormals,
   double featureAngle,
-  unsigned threads)
+  unsigned threads,
+  RegionOrder order)
 {
   EdgeClasses classes;
   ClassifyEdges<N>(topology, faceNormals, featureAngle, threads, classes, true);
-  return SplitByClasses(topology, connectivity, classes, threads);
+  return SplitByClasses(topology, connectivity, classes, threads, order);
 }
 
 #define LI_INSTANTIATE_SPLIT(N)                                                                    \
   template void ClassifyEdges<N>(                                                                  \
     const PolygonTopology&, Span<const Vec3<N>>, double, unsigned, EdgeClasses&, bool);            \
-  template SharpEdgeSplit SplitSharpEdges<N>(                                                      \
-    const PolygonTopology&, Span<const std::int64_t>, Span<const Vec3<N>>, double, unsigned);
+  template SharpEdgeSplit SplitSharpEdges<N>(const PolygonTopology&,                               \
+    Span<const std::int64_t>,                                                                      \
+    Span<const Vec3<N>>,                                                                           \
+    double,                                                                                        \
+    unsigned,                                                                                      \
+    RegionOrder);
 LI_INSTANTIATE_SPLIT(float)
 LI_INSTANTIATE_SPLIT(double)
 #undef LI_INSTANTIATE_SPLIT

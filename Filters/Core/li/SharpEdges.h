@@ -18,6 +18,22 @@
 namespace li
 {
 
+/**
+ * Which of the regions around a point keeps the point, and so how the
+ * duplicates are numbered: regions are numbered in the order in which a walk
+ * over the point's cells meets them, region 0 keeps the point and region
+ * r > 0 gets duplicate r. vtkPolyDataNormals walks a point's cells in the
+ * order of its cell links, which VTK 9.3 changed (vtkPolyData's static cell
+ * links list them in descending id order; earlier vtkCellLinks ascending).
+ * Both give the same points, normals and cells up to the numbering of the
+ * duplicates.
+ */
+enum class RegionOrder : std::uint8_t
+{
+  LowestCellFirst = 0, ///< regions by their lowest cell id (vtkPolyDataNormals up to VTK 9.2)
+  HighestCellFirst = 1 ///< regions by their highest cell id, descending (VTK 9.3 and later)
+};
+
 /// A mesh split along its sharp edges.
 struct SharpEdgeSplit
 {
@@ -38,15 +54,16 @@ struct SharpEdgeSplit
  * form regions: two cells that share a manifold edge through the point are in
  * one region when the angle between their normals is below featureAngle
  * (dot > cos(featureAngle)); boundary and non-manifold edges always separate.
- * The region of the point's lowest-id cell keeps the point; every other region
- * gets a new point. Degenerate cells (normal (0, 0, 0)) neither join nor split
- * regions: they keep the original point (vtkPolyDataNormals splits them off,
- * which only adds points without a normal).
+ * The region of the point's lowest-id cell (`order` LowestCellFirst, the
+ * default) or highest-id cell (HighestCellFirst) keeps the point; every other
+ * region gets a new point (li::RegionOrder). Degenerate cells (normal (0, 0, 0)) neither join nor
+ * split regions: they keep the original point (vtkPolyDataNormals splits them off, which only adds
+ * points without a normal).
  *
  * connectivity: the cells to rewrite (e.g. after ReverseCells), with the
  * topology's offsets and the same point sets per cell. faceNormals: one unit
  * normal (or zero) per cell of that connectivity. The point numbering equals
- * vtkPolyDataNormals' for the same mesh.
+ * vtkPolyDataNormals' for the same mesh, with the `order` of its VTK.
  *
  * Work: one pass over the edges (is each manifold edge smooth? ClassifyEdges)
  * and one over the points (a union-find over each point's cells;
@@ -59,7 +76,8 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   Span<const Vec3<N>> faceNormals,
   double featureAngle,
-  unsigned threads = 1);
+  unsigned threads = 1,
+  RegionOrder order = RegionOrder::LowestCellFirst);
 
 /**
  * What SplitSharpEdges decides from the face normals alone, its first pass:
@@ -121,7 +139,8 @@ bool SameClasses(const EdgeClasses& a, const EdgeClasses& b) noexcept;
 SharpEdgeSplit SplitByClasses(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   const EdgeClasses& classes,
-  unsigned threads = 1);
+  unsigned threads = 1,
+  RegionOrder order = RegionOrder::LowestCellFirst);
 
 /// SplitByClasses into `split`, reusing its memory (a kept split's: no
 /// fresh memory to touch).
@@ -129,6 +148,7 @@ void SplitByClasses(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   const EdgeClasses& classes,
   unsigned threads,
+  RegionOrder order,
   SharpEdgeSplit& split);
 
 } // namespace li

@@ -248,7 +248,8 @@ void SurfaceNormalsStages<P, N>::Split()
   const Span<const std::uint8_t> flags = this->R.reversedCells > 0
     ? Span<const std::uint8_t>(c.OrientedFlags)
     : Span<const std::uint8_t>();
-  const bool sameOrientation = c.SplitStamp != 0 && c.SplitFlags.size() == flags.size() &&
+  const bool sameOrientation = c.SplitStamp != 0 && c.SplitOrder == this->S.regionOrder &&
+    c.SplitFlags.size() == flags.size() &&
     std::equal(flags.begin(), flags.end(), c.SplitFlags.begin());
   if (sameOrientation)
   {
@@ -267,9 +268,14 @@ void SurfaceNormalsStages<P, N>::Split()
   }
   if (!this->R.splitReused)
   {
-    SplitByClasses(
-      c.EdgeStructure, this->Oriented.connectivity, c.Classes, this->NumThreads, c.Split);
+    SplitByClasses(c.EdgeStructure,
+      this->Oriented.connectivity,
+      c.Classes,
+      this->NumThreads,
+      this->S.regionOrder,
+      c.Split);
     c.SplitFlags.assign(flags.begin(), flags.end());
+    c.SplitOrder = this->S.regionOrder;
     c.SplitStamp = ++c.Stamps;
   }
   this->R.splitPoints = c.Split.addedPoints;

@@ -87,11 +87,15 @@ struct SurfaceNormalsSettings
   bool computeCellNormals = false;                  ///< ComputeCellNormals
   bool splitting = true;                            ///< Splitting (with point normals only)
   double featureAngle = 30.0;                       ///< FeatureAngle, degrees
-  bool consistency = true;                          ///< Consistency
-  bool autoOrientNormals = false;                   ///< AutoOrientNormals
-  bool flipNormals = false;                         ///< FlipNormals
-  bool nonManifoldTraversal = true;                 ///< NonManifoldTraversal
-  bool reportInvalid = false;                       ///< ReportInvalid: the invalid masks
+  /// Which region around a point keeps it when it is split, and so the
+  /// numbering of the duplicates (li::RegionOrder; vtkSurfaceNormals: that of
+  /// the vtkPolyDataNormals it is built with).
+  RegionOrder regionOrder = RegionOrder::LowestCellFirst;
+  bool consistency = true;          ///< Consistency
+  bool autoOrientNormals = false;   ///< AutoOrientNormals
+  bool flipNormals = false;         ///< FlipNormals
+  bool nonManifoldTraversal = true; ///< NonManifoldTraversal
+  bool reportInvalid = false;       ///< ReportInvalid: the invalid masks
   /// NumberOfThreads: 0 is automatic, at most threadBudget threads and one per
   /// li::kItemsPerThread polygons (li::ResolveThreads).
   unsigned threads = 0;
@@ -158,6 +162,7 @@ private:
   std::uint64_t OrientedStamp = 0;
   // The split of the polygons oriented by SplitFlags, from Classes (stamp 0: none).
   std::vector<std::uint8_t> SplitFlags;
+  RegionOrder SplitOrder = RegionOrder::LowestCellFirst; ///< the order it was numbered in
   EdgeClasses Classes;
   EdgeClasses NewClasses;
   SharpEdgeSplit Split;

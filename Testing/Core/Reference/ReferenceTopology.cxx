@@ -414,6 +414,7 @@ template<typename N>
 void LabelRegions(const PolygonTopology& topology,
   Span<const Vec3<N>> faceNormals,
   double cosAngle,
+  RegionOrder order,
   std::size_t begin,
   std::size_t end,
   std::vector<SplitEntry>& entries)
@@ -437,8 +438,10 @@ void LabelRegions(const PolygonTopology& topology,
     region.assign(count, -1);
     int numberOfRegions = 0;
     const auto pointId = static_cast<std::int64_t>(p);
-    for (std::size_t seed = 0; seed < count; ++seed)
+    // Seeds in the order of the point's cell list (ascending ids), or reversed.
+    for (std::size_t s = 0; s < count; ++s)
     {
+      const std::size_t seed = order == RegionOrder::LowestCellFirst ? s : count - 1 - s;
       if (region[seed] >= 0 || degenerate(around[seed]))
       {
         continue;
@@ -508,7 +511,8 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   Span<const Vec3<N>> faceNormals,
   double featureAngle,
-  unsigned threads)
+  unsigned threads,
+  RegionOrder order)
 {
   constexpr double degreesToRadians = 3.14159265358979323846 / 180.0;
   const double cosAngle = std::cos(featureAngle * degreesToRadians);
@@ -528,7 +532,7 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   const auto rangeBegin = [&](std::size_t r) { return numberOfPoints * r / ranges; };
   if (ranges == 1)
   {
-    LabelRegions(topology, faceNormals, cosAngle, 0, numberOfPoints, entries[0]);
+    LabelRegions(topology, faceNormals, cosAngle, order, 0, numberOfPoints, entries[0]);
   }
   else
   {
@@ -536,9 +540,10 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
     for (std::size_t r = 0; r < ranges; ++r)
     {
       workers.emplace_back(
-        [&, r] {
+        [&, r]
+        {
           LabelRegions(
-            topology, faceNormals, cosAngle, rangeBegin(r), rangeBegin(r + 1), entries[r]);
+            topology, faceNormals, cosAngle, order, rangeBegin(r), rangeBegin(r + 1), entries[r]);
         });
     }
     for (auto& worker : workers)
@@ -593,12 +598,14 @@ template SharpEdgeSplit SplitSharpEdges<float>(const PolygonTopology&,
   Span<const std::int64_t>,
   Span<const Vec3<float>>,
   double,
-  unsigned);
+  unsigned,
+  RegionOrder);
 template SharpEdgeSplit SplitSharpEdges<double>(const PolygonTopology&,
   Span<const std::int64_t>,
   Span<const Vec3<double>>,
   double,
-  unsigned);
+  unsigned,
+  RegionOrder);
 
 } // namespace reference
 } // namespace li

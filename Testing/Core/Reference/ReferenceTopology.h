@@ -27,6 +27,7 @@
 #define LI_REFERENCE_TOPOLOGY_H
 
 #include "li/PointNormals.h"
+#include "li/SharpEdges.h" // li::RegionOrder
 #include "li/Types.h"
 
 #include <cstddef>
@@ -166,7 +167,8 @@ struct SharpEdgeSplit
  * form regions: two cells that share a manifold edge through the point are in
  * one region when the angle between their normals is below featureAngle
  * (dot > cos(featureAngle)); boundary and non-manifold edges always separate.
- * The region of the point's lowest-id cell keeps the point; every other region
+ * The region of the point's lowest-id cell (highest-id with HighestCellFirst:
+ * seeds are taken in that order) keeps the point; every other region
  * gets a new point. Degenerate cells (normal (0, 0, 0)) neither join nor split
  * regions: they keep the original point (vtkPolyDataNormals splits them off,
  * which only adds points without a normal).
@@ -183,7 +185,8 @@ SharpEdgeSplit SplitSharpEdges(const PolygonTopology& topology,
   Span<const std::int64_t> connectivity,
   Span<const Vec3<N>> faceNormals,
   double featureAngle,
-  unsigned threads = 1);
+  unsigned threads = 1,
+  RegionOrder order = RegionOrder::LowestCellFirst);
 
 } // namespace reference
 } // namespace li
