@@ -471,7 +471,12 @@ bool vtkSurfaceNormals::Execute(vtkPolyData* input,
   this->NumberOfReusedTopologies += reused ? 1 : 0;
   if (numPoints == 0 && firstPoly + numPolys == 0)
   {
-    vtkWarningMacro("The input is empty (no points, no cells): the output is empty.");
+    // One piece of several may be empty (a reader that gives one process the
+    // whole file): no warning on every other process.
+    if (pieces <= 1)
+    {
+      vtkWarningMacro("The input is empty (no points, no cells): the output is empty.");
+    }
   }
   else if (numPolys == 0)
   {

@@ -52,7 +52,8 @@
  * for a degenerate polygon (vtkPolyDataNormals does, which only adds points
  * without a normal). A mesh without polygons (empty, or
  * lines only) gives a warning and all-zero normals, so that the output always
- * has the same arrays (pieces of a partitioned mesh must agree).
+ * has the same arrays (pieces of a partitioned mesh must agree); an empty
+ * piece of several gives no warning (one process may get the whole file).
  *
  * Ghost cells (vtkGhostType) take part in the accumulation like any other
  * cell, so a point on a partition seam gets contributions from the polygons

@@ -869,6 +869,18 @@ TEST(SurfaceNormals, EmptyAndLinesOnlyInputsWarnAndGiveNoNaN)
     EXPECT_NE(events->Messages.find("empty"), std::string::npos) << events->Messages;
   }
   {
+    // An empty piece of several is normal (a reader gives another process
+    // everything): no warning.
+    vtkNew<vtkPolyData> empty;
+    vtkNew<vtkSurfaceNormals> f;
+    auto events = Watch(f);
+    f->SetInputData(empty);
+    f->UpdatePiece(1, 2, 0);
+    EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(events->Errors, 0) << events->Messages;
+    EXPECT_EQ(events->Warnings, 0) << events->Messages;
+  }
+  {
     auto mesh = MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 } }, {});
     vtkNew<vtkCellArray> lines;
     lines->InsertNextCell({ 0, 1, 2 });
