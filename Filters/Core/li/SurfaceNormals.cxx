@@ -243,15 +243,16 @@ void SurfaceNormalsStages<P, N>::Split()
     return;
   }
   SurfaceNormalsTopology& c = this->T;
-  // The split is a function of the oriented cells and the edges' classes:
-  // the last one stands while the orientation and every class do.
+  // The split is a function of the oriented cells, the edges' classes and the
+  // region order: the last one stands while the orientation, the order and
+  // every class do.
   const Span<const std::uint8_t> flags = this->R.reversedCells > 0
     ? Span<const std::uint8_t>(c.OrientedFlags)
     : Span<const std::uint8_t>();
-  const bool sameOrientation = c.SplitStamp != 0 && c.SplitOrder == this->S.regionOrder &&
+  const bool sameCellsAndOrder = c.SplitStamp != 0 && c.SplitOrder == this->S.regionOrder &&
     c.SplitFlags.size() == flags.size() &&
     std::equal(flags.begin(), flags.end(), c.SplitFlags.begin());
-  if (sameOrientation)
+  if (sameCellsAndOrder)
   {
     ClassifyEdges<N>(
       c.EdgeStructure, this->Faces, this->S.featureAngle, this->NumThreads, c.NewClasses, false);
